@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.20)
+project(dilatant VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DILATANT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DILATANT_BUILD_BENCH "Build the Google Benchmark suite" ON)
+
+include(cmake/SimdArch.cmake)
+include(cmake/Warnings.cmake)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(xsimd REQUIRED)
+# Debian's xsimd config leaks a link to libxtl, which is header-only and not needed.
+set_property(TARGET xsimd PROPERTY INTERFACE_LINK_LIBRARIES "")
+find_package(TBB REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(kernels)
+add_subdirectory(engine)
+foreach(dir io scenarios analysis)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(DILATANT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(DILATANT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
