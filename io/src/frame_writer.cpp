@@ -1,0 +1,175 @@
+#include "dilatant/io/frame_writer.hpp"
+
+#include <sys/stat.h>
+
+#include <vector>
+
+#include "dilatant/io/io_error.hpp"
+#include "frame_index.hpp"
+#include "hdf5_access.hpp"
+#include "metadata_io.hpp"
+#include "xdmf_sidecar.hpp"
+
+namespace dilatant::io {
+
+using namespace detail;
+
+std::string xdmf_path_for(const std::string& h5_path) {
+  const std::size_t slash = h5_path.find_last_of('/');
+  const std::size_t dot = h5_path.find_last_of('.');
+  const bool has_extension = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  return (has_extension ? h5_path.substr(0, dot) : h5_path) + ".xmf";
+}
+
+namespace {
+
+bool file_exists(const std::string& path) {
+  struct stat info {};
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+std::string base_name(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// Crash safety: changed metadata stays in memory until the flush after each frame
+// (cache evictions off), and freed file space is never reused, so the bytes the last
+// flushed state refers to are not touched while the next frame is written.
+Handle crash_safe_access_plist() {
+  Handle fapl = plist_handle(H5Pcreate(H5P_FILE_ACCESS));
+  H5AC_cache_config_t cache{};
+  cache.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  H5Pget_mdc_config(fapl.get(), &cache);
+  cache.evictions_enabled = false;
+  cache.incr_mode = H5C_incr__off;
+  cache.flash_incr_mode = H5C_flash_incr__off;
+  cache.decr_mode = H5C_decr__off;
+  H5Pset_mdc_config(fapl.get(), &cache);
+  return fapl;
+}
+
+Handle no_space_reuse_create_plist() {
+  Handle fcpl = plist_handle(H5Pcreate(H5P_FILE_CREATE));
+  H5Pset_file_space_strategy(fcpl.get(), H5F_FSPACE_STRATEGY_NONE, false, 1);
+  return fcpl;
+}
+
+void check_length(const std::string& file, std::int64_t step, const char* name, std::size_t actual,
+                  std::size_t expected) {
+  if (actual != expected) {
+    throw IoError(file + ": frame at step " + std::to_string(step) + ": " + name + " has " +
+                  std::to_string(actual) + " entries, expected " + std::to_string(expected));
+  }
+}
+
+void check_frame(const std::string& file, const Frame& f) {
+  const std::size_t n = f.id.size();
+  check_length(file, f.step, "position", f.position.size(), n);
+  check_length(file, f.step, "velocity", f.velocity.size(), n);
+  check_length(file, f.step, "angular_velocity", f.angular_velocity.size(), n);
+  check_length(file, f.step, "radius", f.radius.size(), n);
+  check_length(file, f.step, "mass", f.mass.size(), n);
+  check_length(file, f.step, "group", f.group.size(), n);
+  const std::size_t m = f.contact_ids.size();
+  check_length(file, f.step, "contact_force", f.contact_force.size(), m);
+  check_length(file, f.step, "contact_branch", f.contact_branch.size(), m);
+  const std::size_t k = f.wall_contact_id.size();
+  check_length(file, f.step, "wall_contact_wall", f.wall_contact_wall.size(), k);
+  check_length(file, f.step, "wall_contact_force", f.wall_contact_force.size(), k);
+  check_length(file, f.step, "wall_contact_point", f.wall_contact_point.size(), k);
+}
+
+}  // namespace
+
+struct FrameWriter::Impl {
+  std::string path;
+  WriterOptions options;
+  Handle file;
+  Handle frames;
+  std::vector<XdmfFrame> written;
+};
+
+FrameWriter::FrameWriter(const std::string& path, const RunMetadata& metadata, WriterOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  silence_hdf5_error_stack();
+  impl_->path = path;
+  impl_->options = options;
+  Handle fapl = crash_safe_access_plist();
+
+  if (options.mode == OpenMode::append && file_exists(path)) {
+    impl_->file = file_handle(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()));
+    if (!impl_->file.valid()) throw IoError(path + ": cannot open for appending (not an HDF5 file?)");
+    read_metadata(impl_->file.get(), path);  // validates the file is ours
+    const FrameIndex index = index_frames(impl_->file.get(), path);
+    impl_->frames = group_handle(H5Gopen2(impl_->file.get(), frames_group_name, H5P_DEFAULT));
+    for (const std::string& name : index.incomplete) H5Ldelete(impl_->frames.get(), name.c_str(), H5P_DEFAULT);
+    for (const FrameEntry& entry : index.complete) {
+      Handle group = group_handle(H5Gopen2(impl_->frames.get(), entry.name.c_str(), H5P_DEFAULT));
+      const Location at{group.get(), path, "/frames/" + entry.name};
+      Handle ids = dataset_handle(H5Dopen2(group.get(), "id", H5P_DEFAULT));
+      Handle space = dataspace_handle(H5Dget_space(ids.get()));
+      const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get()));
+      impl_->written.push_back({entry.step, read_double_attribute(at, "time"), n});
+    }
+    return;
+  }
+  if (options.mode == OpenMode::create_new && file_exists(path)) {
+    throw IoError(path + ": file exists; refusing to overwrite it (choose another path or allow overwriting)");
+  }
+  Handle fcpl = no_space_reuse_create_plist();
+  impl_->file = file_handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
+  if (!impl_->file.valid()) throw IoError(path + ": cannot create file");
+  write_metadata(impl_->file.get(), path, metadata);
+  impl_->frames =
+      group_handle(H5Gcreate2(impl_->file.get(), frames_group_name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!impl_->frames.valid()) throw IoError(path + ": /frames: cannot create group");
+  if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path + ": cannot flush");
+  if (options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);
+}
+
+FrameWriter::~FrameWriter() = default;
+
+void FrameWriter::append(const Frame& f) {
+  const std::string& path = impl_->path;
+  check_frame(path, f);
+  if (f.step < 0) throw IoError(path + ": negative step " + std::to_string(f.step));
+  if (!impl_->written.empty() && f.step <= impl_->written.back().step) {
+    throw IoError(path + ": step " + std::to_string(f.step) + " does not follow the last stored step " +
+                  std::to_string(impl_->written.back().step));
+  }
+  const std::string name = frame_group_name(f.step);
+  Handle group =
+      group_handle(H5Gcreate2(impl_->frames.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  const Location at{group.get(), path, std::string("/") + frames_group_name + "/" + name};
+  if (!group.valid()) at.fail("", "cannot create frame group");
+  const DatasetLayout layout{impl_->options.deflate_level};
+
+  write_attribute(at, "step", f.step);
+  write_rows(at, "id", f.id, "1", layout);
+  write_rows(at, "position", f.position, "m", layout);
+  write_rows(at, "velocity", f.velocity, "m/s", layout);
+  write_rows(at, "angular_velocity", f.angular_velocity, "rad/s", layout);
+  write_rows(at, "radius", f.radius, "m", layout);
+  write_rows(at, "mass", f.mass, "kg", layout);
+  write_rows(at, "group", f.group, "1", layout);
+  write_rows(at, "contact_ids", f.contact_ids, "1", layout);
+  write_rows(at, "contact_force", f.contact_force, "N", layout);
+  write_rows(at, "contact_branch", f.contact_branch, "m", layout);
+  write_rows(at, "wall_contact_id", f.wall_contact_id, "1", layout);
+  write_rows(at, "wall_contact_wall", f.wall_contact_wall, "1", layout);
+  write_rows(at, "wall_contact_force", f.wall_contact_force, "N", layout);
+  write_rows(at, "wall_contact_point", f.wall_contact_point, "m", layout);
+  write_attribute(at, "time", f.time);  // last: marks the frame complete
+  group.reset();
+  if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path + ": cannot flush");
+
+  impl_->written.push_back({f.step, f.time, f.id.size()});
+  if (impl_->options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);
+}
+
+std::size_t FrameWriter::frame_count() const { return impl_->written.size(); }
+const std::string& FrameWriter::path() const { return impl_->path; }
+std::string FrameWriter::xdmf_path() const { return xdmf_path_for(impl_->path); }
+
+}  // namespace dilatant::io
