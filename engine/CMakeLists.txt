@@ -1,0 +1,11 @@
+add_library(dilatant_engine STATIC
+  cell_grid.cpp
+  neighbor_list.cpp
+  pair_contacts.cpp
+  particle_store.cpp
+  simulation.cpp
+  wall.cpp
+  wall_contacts.cpp)
+target_include_directories(dilatant_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dilatant_engine PUBLIC dilatant_kernels TBB::tbb PRIVATE dilatant_warnings)
+target_compile_definitions(dilatant_engine PUBLIC DILATANT_VERSION="${PROJECT_VERSION}")

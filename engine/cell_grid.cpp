@@ -1,0 +1,67 @@
+#include "dilatant/engine/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dilatant {
+
+void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell) {
+  const std::size_t n = p.size();
+  std::array<double, 3> lo{}, width{};
+  for (int a = 0; a < 3; ++a) {
+    const double l = domain.length(a);
+    dims_[a] = std::max(1, static_cast<int>(std::floor(l / min_cell)));
+    width[a] = l / dims_[a];
+    lo[a] = domain.lo_of(a);
+    periodic_[a] = domain.periodic[a];
+  }
+  const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
+  particle_cell_.resize(n);
+  const double* coord[3] = {p.x.data(), p.y.data(), p.z.data()};
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t c = 0;
+    for (int a = 2; a >= 0; --a) {
+      // Bounded axes clamp: a particle slightly outside still finds its neighbours.
+      int k = static_cast<int>(std::floor((coord[a][i] - lo[a]) / width[a]));
+      k = std::clamp(k, 0, dims_[a] - 1);
+      c = c * static_cast<std::size_t>(dims_[a]) + static_cast<std::size_t>(k);
+    }
+    particle_cell_[i] = c;  // x fastest
+  }
+  cell_start_.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[particle_cell_[i] + 1];
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  sorted_.resize(n);
+  std::vector<std::size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) sorted_[fill[particle_cell_[i]]++] = static_cast<int64_t>(i);
+}
+
+int CellGrid::neighbour_cells(std::size_t c, std::array<std::size_t, 27>& out) const {
+  const int cx = static_cast<int>(c % static_cast<std::size_t>(dims_[0]));
+  const int cy = static_cast<int>((c / static_cast<std::size_t>(dims_[0])) % static_cast<std::size_t>(dims_[1]));
+  const int cz = static_cast<int>(c / (static_cast<std::size_t>(dims_[0]) * dims_[1]));
+  const int centre[3] = {cx, cy, cz};
+  int count = 0;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int off[3] = {dx, dy, dz};
+        int k[3];
+        bool inside = true;
+        for (int a = 0; a < 3; ++a) {
+          k[a] = centre[a] + off[a];
+          if (k[a] < 0 || k[a] >= dims_[a]) {
+            if (!periodic_[a]) inside = false;
+            k[a] = (k[a] + dims_[a]) % dims_[a];
+          }
+        }
+        if (!inside) continue;
+        const std::size_t n = (static_cast<std::size_t>(k[2]) * dims_[1] + k[1]) * dims_[0] + k[0];
+        // Periodic axes with fewer than 3 cells map two offsets to one cell.
+        if (std::find(out.begin(), out.begin() + count, n) == out.begin() + count) out[count++] = n;
+      }
+  std::sort(out.begin(), out.begin() + count);
+  return count;
+}
+
+}  // namespace dilatant

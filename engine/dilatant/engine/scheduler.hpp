@@ -1,0 +1,47 @@
+#pragma once
+// The engine's only contact with TBB: an owned task arena and a loop over
+// fixed-size chunks. Chunk boundaries depend on the problem size alone, never on
+// the thread count, and each chunk writes only its own outputs, so results are the
+// same bytes for any number of threads.
+#include <algorithm>
+#include <cstddef>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+
+namespace dilatant {
+
+class Scheduler {
+ public:
+  explicit Scheduler(int threads) : threads_(std::max(1, threads)), arena_(threads_) {}
+
+  int threads() const { return threads_; }
+
+  /// Calls body(begin, end) for [0, n) cut into chunks of `chunk` items.
+  template <class Body>
+  void for_chunks(std::size_t n, std::size_t chunk, const Body& body) {
+    if (n == 0) return;
+    const std::size_t chunks = (n + chunk - 1) / chunk;
+    auto run_chunk = [&](std::size_t c) { body(c * chunk, std::min(n, (c + 1) * chunk)); };
+    if (chunks == 1 || threads_ == 1) {
+      for (std::size_t c = 0; c < chunks; ++c) run_chunk(c);
+      return;
+    }
+    arena_.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, chunks, 1),
+          [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t c = r.begin(); c != r.end(); ++c) run_chunk(c);
+          },
+          tbb::simple_partitioner());
+    });
+  }
+
+ private:
+  int threads_;
+  tbb::task_arena arena_;
+};
+
+}  // namespace dilatant

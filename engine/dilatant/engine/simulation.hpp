@@ -1,0 +1,111 @@
+#pragma once
+// One DEM run: particles, walls and contact state advanced by velocity Verlet in
+// the step order of LIGGGHTS (PHYSICS.md section 4):
+//   1. half kick + drift (kinematic particles and translating walls move at their velocity)
+//   2. neighbour rebuild if any particle moved more than skin/2 (sort for locality, carry histories)
+//   3. forces: pairs, then gravity, then walls
+//   4. half kick
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dilatant/engine/cell_grid.hpp"
+#include "dilatant/engine/contact_model.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/neighbor_list.hpp"
+#include "dilatant/engine/pair_contacts.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/scheduler.hpp"
+#include "dilatant/engine/wall.hpp"
+#include "dilatant/engine/wall_contacts.hpp"
+
+namespace dilatant {
+
+struct SimulationSettings {
+  double timestep = 1e-6;          // s
+  double skin = 1e-4;              // m
+  Vec3d gravity{0, 0, 0};          // m/s^2
+  ContactModel model = ContactModel::hooke;
+  ContactSettings contact;
+  bool use_simd = true;            // false: the scalar reference kernel
+  int threads = 1;
+  int reorder_every = 10;          // sort particles by cell every this many rebuilds (0: never)
+  int health_check_every = 100;    // steps between blow-up checks (also at every rebuild)
+  double max_overlap_fraction = 0.5;  // of the smaller radius; beyond it the run stops
+};
+
+/// A pair contact or wall contact as handed to output code (ids, not indices).
+struct PairContactRecord {
+  int64_t id_i, id_j;
+  Vec3d force_on_i;  // N
+  Vec3d branch;      // x_i - x_j, minimum image (m)
+};
+struct WallContactRecord {
+  int64_t id;
+  int wall;
+  Vec3d force;  // on the particle (N)
+  Vec3d point;  // contact point (m)
+};
+
+class Simulation {
+ public:
+  Simulation(const Domain& domain, std::vector<Material> materials, const SimulationSettings& settings);
+
+  void add_particle(const ParticleInit& p);
+  std::size_t add_wall(const Wall& w);
+
+  /// Advances `steps` steps; the first call also computes the initial forces
+  /// (without advancing tangential histories, as a new LIGGGHTS run does).
+  void run(int64_t steps);
+  /// Computes the initial forces if not yet done; called by run().
+  void setup();
+  /// Forces a neighbour rebuild (and a reorder when `reorder`) at the current state.
+  void rebuild(bool reorder);
+
+  ParticleStore& particles() { return store_; }
+  const ParticleStore& particles() const { return store_; }
+  std::vector<Wall>& walls() { return walls_; }
+  const Domain& domain() const { return domain_; }
+  const SimulationSettings& settings() const { return settings_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const PairContacts& pair_contacts() const { return pairs_; }
+  int64_t step() const { return step_; }
+  double time() const { return time_; }
+  int threads() const { return scheduler_.threads(); }
+
+  /// Current index of the particle with this id.
+  std::size_t index_of(int64_t id) const { return static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)]); }
+
+  std::vector<PairContactRecord> pair_contact_records() const;
+  std::vector<WallContactRecord> wall_contact_records() const;
+  /// Translational plus rotational kinetic energy of free particles (J), summed in index order.
+  double kinetic_energy() const;
+
+ private:
+  void compute_forces(bool update_history);
+  void initial_integrate();
+  void final_integrate();
+  void check_health(const char* where) const;
+  void update_index_of_id();
+
+  Domain domain_;
+  std::vector<Material> materials_;
+  std::vector<MaterialPair> material_pairs_;
+  SimulationSettings settings_;
+  PairForceSettings pair_settings_;
+  Scheduler scheduler_;
+  ParticleStore store_;
+  std::vector<Wall> walls_;
+  CellGrid grid_;
+  NeighborList neighbors_;
+  PairContacts pairs_;
+  WallContacts wall_contacts_;
+  std::vector<int64_t> index_of_id_;
+  bool set_up_ = false;
+  int64_t step_ = 0;
+  double time_ = 0;
+};
+
+}  // namespace dilatant

@@ -1,0 +1,39 @@
+#pragma once
+// Particle-wall contacts: one tangential history per particle per wall (zeroed on
+// separation, as LIGGGHTS fix wall/gran does), evaluated with the same contact law
+// as particle pairs, with R* = r_i and m* = m_i.
+#include <cstddef>
+#include <vector>
+
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/pair_contacts.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/wall.hpp"
+
+namespace dilatant {
+
+class WallContacts {
+ public:
+  /// Makes room for `particles` particles on each of `walls` walls.
+  void resize(std::size_t walls, std::size_t particles);
+  /// Follows a reordering of the particle store (new index n holds old order[n]).
+  void permute(const std::vector<std::size_t>& order);
+
+  /// Adds the forces of all walls on free particle n to force/torque, wall by wall.
+  void apply(const std::vector<Wall>& walls, const std::vector<MaterialPair>& materials, int material_count,
+             const PairForceSettings& s, const ParticleStore& p, std::size_t n, bool update_history,
+             Vec3d& force, Vec3d& torque);
+
+  struct State {
+    AlignedVector<double> shear_x, shear_y, shear_z;
+    AlignedVector<double> fx, fy, fz;  // last force on the particle
+    AlignedVector<double> px, py, pz;  // last contact point
+    AlignedVector<char> touching;
+  };
+  const std::vector<State>& states() const { return state_; }
+
+ private:
+  std::vector<State> state_;
+};
+
+}  // namespace dilatant

@@ -1,0 +1,88 @@
+#include "dilatant/engine/neighbor_list.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace dilatant {
+
+void NeighborList::build(const ParticleStore& p, const Domain& domain, const CellGrid& grid, double skin,
+                         Scheduler& s) {
+  const std::size_t n = p.size();
+  const std::size_t chunks = (n + chunk - 1) / chunk;
+  std::vector<std::vector<int64_t>> chunk_j(chunks);
+  std::vector<int64_t> count(n + 1, 0);
+  const MinimumImage box = domain.minimum_image();
+
+  s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
+    std::vector<int64_t>& out = chunk_j[begin / chunk];
+    std::array<std::size_t, 27> cells{};
+    for (std::size_t a = begin; a < end; ++a) {
+      const int nc = grid.neighbour_cells(grid.cell_of_particle(a), cells);
+      const std::size_t first = out.size();
+      const bool a_free = p.is_free(a);
+      for (int c = 0; c < nc; ++c) {
+        for (const int64_t* b = grid.begin(cells[c]); b != grid.end(cells[c]); ++b) {
+          const std::size_t bb = static_cast<std::size_t>(*b);
+          if (bb <= a || (!a_free && !p.is_free(bb))) continue;
+          double dx = p.x[a] - p.x[bb], dy = p.y[a] - p.y[bb], dz = p.z[a] - p.z[bb];
+          dx -= box.length[0] * std::nearbyint(dx * box.inverse[0]);
+          dy -= box.length[1] * std::nearbyint(dy * box.inverse[1]);
+          dz -= box.length[2] * std::nearbyint(dz * box.inverse[2]);
+          const double cut = p.radius[a] + p.radius[bb] + skin;
+          if (dx * dx + dy * dy + dz * dz <= cut * cut) out.push_back(*b);
+        }
+      }
+      // Rows sorted by j: a canonical order that does not depend on the cell layout.
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+      count[a + 1] = static_cast<int64_t>(out.size() - first);
+    }
+  });
+
+  row_start.assign(n + 1, 0);
+  for (std::size_t a = 0; a < n; ++a) row_start[a + 1] = row_start[a] + count[a + 1];
+  const std::size_t pairs = static_cast<std::size_t>(row_start[n]);
+  i.resize(pairs);
+  j.resize(pairs);
+  s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
+    const std::vector<int64_t>& src = chunk_j[begin / chunk];
+    std::size_t k = static_cast<std::size_t>(row_start[begin]);
+    std::copy(src.begin(), src.end(), j.begin() + static_cast<std::ptrdiff_t>(k));
+    for (std::size_t a = begin; a < end; ++a)
+      for (int64_t m = row_start[a]; m < row_start[a + 1]; ++m) i[static_cast<std::size_t>(m)] = static_cast<int64_t>(a);
+  });
+
+  // Transpose: for each particle, its pairs as j, in increasing pair order.
+  column_start.assign(n + 1, 0);
+  for (std::size_t k = 0; k < pairs; ++k) ++column_start[static_cast<std::size_t>(j[k]) + 1];
+  for (std::size_t a = 0; a < n; ++a) column_start[a + 1] += column_start[a];
+  column_pairs.resize(pairs);
+  std::vector<int64_t> fill(column_start.begin(), column_start.end() - 1);
+  for (std::size_t k = 0; k < pairs; ++k)
+    column_pairs[static_cast<std::size_t>(fill[static_cast<std::size_t>(j[k])]++)] = static_cast<int64_t>(k);
+
+  x0_.assign(p.x.begin(), p.x.end());
+  y0_.assign(p.y.begin(), p.y.end());
+  z0_.assign(p.z.begin(), p.z.end());
+  skin_ = skin;
+  ++builds_;
+}
+
+bool NeighborList::needs_rebuild(const ParticleStore& p, Scheduler& s) const {
+  const std::size_t n = p.size();
+  if (x0_.size() != n) return true;
+  const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
+  constexpr std::size_t check_chunk = 4096;
+  std::vector<char> moved((n + check_chunk - 1) / check_chunk, 0);
+  s.for_chunks(n, check_chunk, [&](std::size_t begin, std::size_t end) {
+    char any = 0;
+    for (std::size_t a = begin; a < end; ++a) {
+      const double dx = p.x[a] - x0_[a], dy = p.y[a] - y0_[a], dz = p.z[a] - z0_[a];
+      // Written so that NaN also triggers a rebuild, where the health check reports it.
+      any |= static_cast<char>(!(dx * dx + dy * dy + dz * dz <= limit));
+    }
+    moved[begin / check_chunk] = any;
+  });
+  return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
+}
+
+}  // namespace dilatant

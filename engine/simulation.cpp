@@ -1,0 +1,235 @@
+#include "dilatant/engine/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <unordered_set>
+
+#include "dilatant/engine/error.hpp"
+
+namespace dilatant {
+
+namespace {
+constexpr std::size_t particle_chunk = 1024;
+
+std::string vec_text(const Vec3d& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", v.x, v.y, v.z);
+  return buf;
+}
+bool finite(const Vec3d& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+}  // namespace
+
+Simulation::Simulation(const Domain& domain, std::vector<Material> materials, const SimulationSettings& settings)
+    : domain_(domain), materials_(std::move(materials)), settings_(settings), scheduler_(settings.threads) {
+  if (materials_.empty()) throw SimulationError("at least one material is needed");
+  for (int a = 0; a < 3; ++a)
+    if (!(domain_.length(a) > 0)) throw SimulationError("domain: hi must exceed lo on every axis");
+  if (!(settings_.timestep > 0)) throw SimulationError("timestep must be positive");
+  if (!(settings_.skin >= 0)) throw SimulationError("skin must not be negative");
+  const std::size_t m = materials_.size();
+  material_pairs_.resize(m * m);
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = 0; b < m; ++b) material_pairs_[a * m + b] = combine(materials_[a], materials_[b]);
+  pair_settings_ = {settings_.model, settings_.contact, settings_.use_simd, settings_.timestep};
+}
+
+void Simulation::add_particle(const ParticleInit& p) {
+  if (set_up_) throw SimulationError("particles must be added before the first step");
+  if (!(p.radius > 0)) throw SimulationError("particle id " + std::to_string(p.id) + ": radius must be positive");
+  if (p.id < 0) throw SimulationError("particle ids must not be negative (got " + std::to_string(p.id) + ")");
+  if (p.material < 0 || static_cast<std::size_t>(p.material) >= materials_.size())
+    throw SimulationError("particle id " + std::to_string(p.id) + ": material " + std::to_string(p.material) +
+                          " does not exist");
+  store_.add(p, materials_[static_cast<std::size_t>(p.material)].density);
+}
+
+std::size_t Simulation::add_wall(const Wall& w) {
+  if (set_up_) throw SimulationError("walls must be added before the first step");
+  if (w.material < 0 || static_cast<std::size_t>(w.material) >= materials_.size())
+    throw SimulationError("wall material " + std::to_string(w.material) + " does not exist");
+  walls_.push_back(w);
+  return walls_.size() - 1;
+}
+
+void Simulation::update_index_of_id() {
+  int64_t max_id = -1;
+  for (int64_t id : store_.id) max_id = std::max(max_id, id);
+  index_of_id_.assign(static_cast<std::size_t>(max_id + 1), -1);
+  for (std::size_t n = 0; n < store_.size(); ++n) {
+    int64_t& slot = index_of_id_[static_cast<std::size_t>(store_.id[n])];
+    if (slot >= 0) throw SimulationError("particle id " + std::to_string(store_.id[n]) + " is used twice");
+    slot = static_cast<int64_t>(n);
+  }
+}
+
+void Simulation::setup() {
+  if (set_up_) return;
+  if (store_.size() > 64 * (static_cast<std::size_t>(*std::max_element(store_.id.begin(), store_.id.end())) + 1))
+    throw SimulationError("particle ids are too sparse");
+  update_index_of_id();
+  wall_contacts_.resize(walls_.size(), store_.size());
+  rebuild(true);
+  compute_forces(false);
+  set_up_ = true;
+}
+
+void Simulation::rebuild(bool reorder) {
+  std::vector<CarriedHistory> carried = pairs_.touching_histories(neighbors_, store_);
+  for (std::size_t n = 0; n < store_.size(); ++n) {
+    store_.x[n] = domain_.wrap(0, store_.x[n]);
+    store_.y[n] = domain_.wrap(1, store_.y[n]);
+    store_.z[n] = domain_.wrap(2, store_.z[n]);
+  }
+  check_health("neighbour rebuild");
+  const double rmax = store_.size() ? *std::max_element(store_.radius.begin(), store_.radius.end()) : 0.0;
+  const double cell = 2 * rmax + settings_.skin;
+  grid_.bin(store_, domain_, cell);
+  if (reorder) {
+    std::vector<std::size_t> order(grid_.cell_order().begin(), grid_.cell_order().end());
+    store_.permute(order);
+    wall_contacts_.permute(order);
+    update_index_of_id();
+    grid_.bin(store_, domain_, cell);
+  }
+  neighbors_.build(store_, domain_, grid_, settings_.skin, scheduler_);
+  pairs_.adopt(neighbors_, store_, material_pairs_, static_cast<int>(materials_.size()), pair_settings_, carried,
+               index_of_id_, scheduler_);
+}
+
+void Simulation::compute_forces(bool update_history) {
+  pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, scheduler_);
+  const Vec3d g = settings_.gravity;
+  const int nmat = static_cast<int>(materials_.size());
+  scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t n = begin; n < end; ++n) {
+      Vec3d f, t;
+      pairs_.sum_on_particle(neighbors_, n, f, t);
+      if (store_.is_free(n)) {
+        const double m = store_.mass[n];
+        f.x += m * g.x, f.y += m * g.y, f.z += m * g.z;
+        if (!walls_.empty())
+          wall_contacts_.apply(walls_, material_pairs_, nmat, pair_settings_, store_, n, update_history, f, t);
+      }
+      store_.fx[n] = f.x, store_.fy[n] = f.y, store_.fz[n] = f.z;
+      store_.tx[n] = t.x, store_.ty[n] = t.y, store_.tz[n] = t.z;
+    }
+  });
+}
+
+// fix nve/sphere, with its arithmetic (dt/2/m, then dt/2/0.4/(r^2 m)) so trajectories
+// follow LIGGGHTS to round-off.
+void Simulation::initial_integrate() {
+  const double dt = settings_.timestep, dtf = 0.5 * dt, dtfrotate = dtf / 0.4;
+  ParticleStore& p = store_;
+  scheduler_.for_chunks(p.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t n = begin; n < end; ++n) {
+      if (p.is_free(n)) {
+        const double dtfm = dtf / p.mass[n];
+        p.vx[n] += dtfm * p.fx[n], p.vy[n] += dtfm * p.fy[n], p.vz[n] += dtfm * p.fz[n];
+        const double dtirotate = dtfrotate / (p.radius[n] * p.radius[n] * p.mass[n]);
+        p.wx[n] += dtirotate * p.tx[n], p.wy[n] += dtirotate * p.ty[n], p.wz[n] += dtirotate * p.tz[n];
+      }
+      p.x[n] += dt * p.vx[n], p.y[n] += dt * p.vy[n], p.z[n] += dt * p.vz[n];
+    }
+  });
+  for (Wall& w : walls_)
+    if (w.translates) w.origin = w.origin + dt * w.velocity;
+}
+
+void Simulation::final_integrate() {
+  const double dtf = 0.5 * settings_.timestep, dtfrotate = dtf / 0.4;
+  ParticleStore& p = store_;
+  scheduler_.for_chunks(p.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t n = begin; n < end; ++n) {
+      if (!p.is_free(n)) continue;
+      const double dtfm = dtf / p.mass[n];
+      p.vx[n] += dtfm * p.fx[n], p.vy[n] += dtfm * p.fy[n], p.vz[n] += dtfm * p.fz[n];
+      const double dtirotate = dtfrotate / (p.radius[n] * p.radius[n] * p.mass[n]);
+      p.wx[n] += dtirotate * p.tx[n], p.wy[n] += dtirotate * p.ty[n], p.wz[n] += dtirotate * p.tz[n];
+    }
+  });
+}
+
+void Simulation::run(int64_t steps) {
+  setup();
+  for (int64_t s = 0; s < steps; ++s) {
+    initial_integrate();
+    if (neighbors_.needs_rebuild(store_, scheduler_)) {
+      const bool reorder = settings_.reorder_every > 0 &&
+                           neighbors_.builds() % static_cast<std::size_t>(settings_.reorder_every) == 0;
+      rebuild(reorder);
+    }
+    compute_forces(true);
+    final_integrate();
+    ++step_;
+    time_ += settings_.timestep;
+    if (settings_.health_check_every > 0 && step_ % settings_.health_check_every == 0) check_health("step");
+  }
+}
+
+void Simulation::check_health(const char* where) const {
+  const ParticleStore& p = store_;
+  auto fail = [&](std::size_t n, const std::string& what) {
+    std::ostringstream msg;
+    msg << "blow-up at step " << step_ << " (t = " << time_ << " s, " << where << "): particle id " << p.id[n]
+        << " " << what << "; check the timestep against the contact duration, and the initial overlaps";
+    throw SimulationError(msg.str());
+  };
+  for (std::size_t n = 0; n < p.size(); ++n) {
+    if (!finite(p.position(n))) fail(n, "has a non-finite position " + vec_text(p.position(n)));
+    if (!finite(p.velocity(n))) fail(n, "has a non-finite velocity " + vec_text(p.velocity(n)));
+    if (!finite(p.angular_velocity(n))) fail(n, "has a non-finite angular velocity " + vec_text(p.angular_velocity(n)));
+    const double c[3] = {p.x[n], p.y[n], p.z[n]};
+    for (int a = 0; a < 3; ++a)
+      if (!domain_.periodic[a] && (c[a] < domain_.lo_of(a) || c[a] > domain_.hi_of(a)))
+        fail(n, "left the bounded box along " + std::string(1, static_cast<char>('x' + a)) + " at " +
+                    vec_text(p.position(n)));
+  }
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (!pairs_.touching(k)) continue;
+    const auto a = static_cast<std::size_t>(neighbors_.i[k]);
+    const auto b = static_cast<std::size_t>(neighbors_.j[k]);
+    const Vec3d d = domain_.minimum_image(p.position(a), p.position(b));
+    const double overlap = p.radius[a] + p.radius[b] - std::sqrt(dot(d, d));
+    if (overlap > settings_.max_overlap_fraction * std::min(p.radius[a], p.radius[b]))
+      fail(a, "overlaps particle id " + std::to_string(p.id[b]) + " by " + std::to_string(overlap) + " m");
+  }
+}
+
+std::vector<PairContactRecord> Simulation::pair_contact_records() const {
+  std::vector<PairContactRecord> out;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (!pairs_.touching(k)) continue;
+    const auto a = static_cast<std::size_t>(neighbors_.i[k]);
+    const auto b = static_cast<std::size_t>(neighbors_.j[k]);
+    out.push_back({store_.id[a], store_.id[b], pairs_.force(k),
+                   domain_.minimum_image(store_.position(a), store_.position(b))});
+  }
+  return out;
+}
+
+std::vector<WallContactRecord> Simulation::wall_contact_records() const {
+  std::vector<WallContactRecord> out;
+  const auto& states = wall_contacts_.states();
+  for (std::size_t n = 0; n < store_.size(); ++n)
+    for (std::size_t w = 0; w < states.size(); ++w)
+      if (states[w].touching[n])
+        out.push_back({store_.id[n], static_cast<int>(w), {states[w].fx[n], states[w].fy[n], states[w].fz[n]},
+                       {states[w].px[n], states[w].py[n], states[w].pz[n]}});
+  return out;
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0;
+  for (std::size_t n = 0; n < store_.size(); ++n) {
+    if (!store_.is_free(n)) continue;
+    const double m = store_.mass[n], r = store_.radius[n];
+    e += 0.5 * m * dot(store_.velocity(n), store_.velocity(n));
+    e += 0.5 * 0.4 * m * r * r * dot(store_.angular_velocity(n), store_.angular_velocity(n));
+  }
+  return e;
+}
+
+}  // namespace dilatant

@@ -1,0 +1,72 @@
+#include "dilatant/engine/wall_contacts.hpp"
+
+#include <cmath>
+
+#include "dilatant/kernels/contact_response.hpp"
+
+namespace dilatant {
+
+namespace {
+template <class F>
+void for_each_array(WallContacts::State& s, F&& f) {
+  f(s.shear_x), f(s.shear_y), f(s.shear_z), f(s.fx), f(s.fy), f(s.fz), f(s.px), f(s.py), f(s.pz), f(s.touching);
+}
+}  // namespace
+
+void WallContacts::resize(std::size_t walls, std::size_t particles) {
+  state_.resize(walls);
+  for (State& s : state_) for_each_array(s, [&](auto& v) { v.resize(particles, 0); });
+}
+
+void WallContacts::permute(const std::vector<std::size_t>& order) {
+  for (State& s : state_)
+    for_each_array(s, [&](auto& v) {
+      auto copy = v;
+      for (std::size_t n = 0; n < order.size(); ++n) v[n] = copy[order[n]];
+    });
+}
+
+void WallContacts::apply(const std::vector<Wall>& walls, const std::vector<MaterialPair>& materials,
+                         int material_count, const PairForceSettings& s, const ParticleStore& p, std::size_t n,
+                         bool update_history, Vec3d& force, Vec3d& torque) {
+  const Vec3d x = p.position(n);
+  const double r = p.radius[n];
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    State& st = state_[w];
+    const Vec3d c = walls[w].closest_point(x);
+    const Vec3d d = x - c;
+    const double dsq = dot(d, d);
+    if (!(dsq < r * r)) {
+      st.touching[n] = 0;
+      st.shear_x[n] = st.shear_y[n] = st.shear_z[n] = 0;
+      st.fx[n] = st.fy[n] = st.fz[n] = 0;
+      continue;
+    }
+    const double dist = std::sqrt(dsq);
+    ContactKinematics<double> k;
+    k.en = (1.0 / dist) * d;
+    k.deltan = r - dist;
+    k.vr = p.velocity(n) - walls[w].velocity;
+    k.wi = p.angular_velocity(n);
+    k.wj = {0, 0, 0};
+    k.cri = r - 0.5 * k.deltan;
+    k.crj = 0;
+    const MaterialPair& m =
+        materials[static_cast<std::size_t>(p.material[n] * material_count + walls[w].material)];
+    Vec3d shear{st.shear_x[n], st.shear_y[n], st.shear_z[n]};
+    const ContactForces<double> f = with_contact_law(s.model, [&](auto law) {
+      using Law = decltype(law);
+      const auto cst = Law::pair_constants(s.contact, m, r, p.mass[n]);
+      return contact_response<Law, double>(s.contact, cst.data(), m.friction, k, shear, s.timestep,
+                                           update_history);
+    });
+    st.shear_x[n] = shear.x, st.shear_y[n] = shear.y, st.shear_z[n] = shear.z;
+    st.touching[n] = 1;
+    st.fx[n] = f.force.x, st.fy[n] = f.force.y, st.fz[n] = f.force.z;
+    st.px[n] = c.x, st.py[n] = c.y, st.pz[n] = c.z;
+    force = force + f.force;
+    torque = torque + f.torque_i;
+  }
+}
+
+}  // namespace dilatant

@@ -1,0 +1,46 @@
+#pragma once
+// LIGGGHTS `model hertz` (PHYSICS.md section 2b): stiffness grows with the contact
+// radius a = sqrt(R* deltan), so only R*, m* and the material values are constant.
+#include <array>
+#include <cmath>
+
+#include "dilatant/kernels/contact_settings.hpp"
+#include "dilatant/kernels/material.hpp"
+#include "dilatant/kernels/normal_response.hpp"
+#include "dilatant/kernels/simd.hpp"
+
+namespace dilatant {
+
+struct Hertz {
+  static constexpr const char* name = "hertz";
+  static constexpr int constant_count = 5;  // R*, m*, Y*, G*, beta
+  using Constants = std::array<double, constant_count>;
+
+  static Constants pair_constants(const ContactSettings&, const MaterialPair& m, double reff, double meff) {
+    const double pi = 3.14159265358979323846;
+    const double loge = std::log(m.restitution);
+    const double beta = loge / std::sqrt(loge * loge + pi * pi);
+    return {reff, meff, m.effective_youngs, m.effective_shear, beta};
+  }
+
+  template <class T>
+  static NormalResponse<T> normal(const ContactSettings& s, const T* c, const T& deltan, const T& vn) {
+    const T& reff = c[0];
+    const T& meff = c[1];
+    const T& yeff = c[2];
+    const T& geff = c[3];
+    const T& beta = c[4];
+    const T zero(0.0);
+    // Lanes that do not touch have deltan < 0; clamp so their (discarded) values stay finite.
+    const T a = simd::sqrt(reff * simd::max(deltan, zero));
+    const T sn = T(2.0) * yeff * a;
+    const T st = T(8.0) * geff * a;
+    const T kn = T(4.0 / 3.0) * yeff * a;
+    const T factor = T(-2.0 * std::sqrt(5.0 / 6.0)) * beta;
+    const T gamma_n = factor * simd::sqrt(sn * meff);
+    const T gamma_t = s.tangential_damping ? T(factor * simd::sqrt(st * meff)) : zero;
+    return {kn * deltan - gamma_n * vn, st, gamma_t};
+  }
+};
+
+}  // namespace dilatant

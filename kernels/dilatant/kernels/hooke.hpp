@@ -1,0 +1,37 @@
+#pragma once
+// LIGGGHTS `model hooke` with characteristic velocity (PHYSICS.md section 2).
+#include <array>
+#include <cmath>
+
+#include "dilatant/kernels/contact_settings.hpp"
+#include "dilatant/kernels/material.hpp"
+#include "dilatant/kernels/normal_response.hpp"
+
+namespace dilatant {
+
+struct Hooke {
+  static constexpr const char* name = "hooke";
+  static constexpr int constant_count = 2;  // kn, gamma_n: fixed for a pair
+  using Constants = std::array<double, constant_count>;
+
+  static Constants pair_constants(const ContactSettings& s, const MaterialPair& m, double reff, double meff) {
+    const double pi = 3.14159265358979323846;
+    const double v = s.characteristic_velocity;
+    const double y = m.effective_youngs;
+    const double kn = 16.0 / 15.0 * std::sqrt(reff) * y *
+                      std::pow(15.0 * meff * v * v / (16.0 * std::sqrt(reff) * y), 0.2);
+    const double loge = std::log(m.restitution);
+    const double gamma_n = std::sqrt(4.0 * meff * kn * loge * loge / (loge * loge + pi * pi));
+    return {kn, gamma_n};
+  }
+
+  template <class T>
+  static NormalResponse<T> normal(const ContactSettings& s, const T* c, const T& deltan, const T& vn) {
+    const T& kn = c[0];
+    const T& gamma_n = c[1];
+    const T zero(0.0);
+    return {kn * deltan - gamma_n * vn, kn, s.tangential_damping ? gamma_n : zero};
+  }
+};
+
+}  // namespace dilatant

@@ -1,0 +1,5 @@
+include(GoogleTest)
+add_executable(engine_tests
+  engine/test_smoke.cpp)
+target_link_libraries(engine_tests PRIVATE dilatant_engine GTest::gtest_main dilatant_warnings)
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
