@@ -1,0 +1,33 @@
+#pragma once
+// LIGGGHTS/LAMMPS `dump custom` text files: the exchange format for running one
+// state in both codes. Columns are found by name from the `ITEM: ATOMS` header.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+
+namespace dilatant {
+
+struct DumpParticle {
+  ParticleInit particle;  // group and material are left for the caller to set from `type`
+  int type = 1;
+  double mass = 0;        // 0 when the file has no mass column
+};
+
+struct DumpFrame {
+  int64_t step = 0;
+  Domain domain;  // bounds; periodic from the "pp" flags of ITEM: BOX BOUNDS
+  std::vector<DumpParticle> particles;
+};
+
+/// Reads the first frame of a dump file. Throws SimulationError naming the file and
+/// line on anything it cannot understand (required: id, x y z and radius or diameter).
+DumpFrame read_dump(const std::string& path);
+
+/// Writes one frame, columns `id type radius mass x y z vx vy vz omegax omegay omegaz`
+/// at full precision (%.17g), sorted by id.
+void write_dump(const std::string& path, const DumpFrame& frame);
+
+}  // namespace dilatant

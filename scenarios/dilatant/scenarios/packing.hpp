@@ -1,0 +1,37 @@
+#pragma once
+// Packing generation: random sequential insertion without overlap, then settling.
+#include <cstdint>
+#include <vector>
+
+#include "dilatant/engine/simulation.hpp"
+
+namespace dilatant {
+
+struct InsertionRegion {
+  Vec3d lo, hi;  // m; particle centres are placed so whole spheres fit inside
+};
+
+struct InsertionSpec {
+  std::size_t count = 0;
+  double diameter_min = 0.64e-3;  // m
+  double diameter_max = 0.96e-3;  // m; diameters uniform by number in [min, max]
+  uint64_t seed = 1;
+  int64_t first_id = 0;
+  int material = 0;
+  std::size_t max_attempts_per_particle = 2000;
+};
+
+/// Places spheres one by one at random positions where they overlap nothing placed
+/// before (nor `existing`), periodic along the axes flagged in `domain`. Throws
+/// SimulationError when the region cannot take them (random insertion jams near a
+/// volume fraction of 0.3 to 0.38).
+std::vector<ParticleInit> insert_random(const InsertionRegion& region, const Domain& domain,
+                                        const InsertionSpec& spec, const std::vector<ParticleInit>& existing = {});
+
+/// Volume of the spheres in `particles` (m^3).
+double solid_volume(const std::vector<ParticleInit>& particles);
+
+/// Copies the current state of a simulation back into particle records, in id order.
+std::vector<ParticleInit> snapshot(const Simulation& sim);
+
+}  // namespace dilatant

@@ -1,0 +1,127 @@
+#include "dilatant/scenarios/lammps_dump.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "dilatant/engine/error.hpp"
+
+namespace dilatant {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what) {
+  throw SimulationError(path + ":" + std::to_string(line) + ": " + what);
+}
+
+double number(const std::string& path, std::size_t line, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  fail(path, line, "'" + text + "' is not a number");
+}
+
+}  // namespace
+
+DumpFrame read_dump(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SimulationError(path + ": cannot open dump file");
+  DumpFrame frame;
+  std::string text;
+  std::size_t line = 0, natoms = 0;
+  bool have_atoms = false;
+  auto next = [&](const char* what) {
+    if (!std::getline(in, text)) fail(path, line, std::string("file ends before ") + what);
+    ++line;
+  };
+  while (std::getline(in, text)) {
+    ++line;
+    if (text.rfind("ITEM: TIMESTEP", 0) == 0) {
+      next("the timestep");
+      frame.step = static_cast<int64_t>(number(path, line, text));
+    } else if (text.rfind("ITEM: NUMBER OF ATOMS", 0) == 0) {
+      next("the atom count");
+      natoms = static_cast<std::size_t>(number(path, line, text));
+    } else if (text.rfind("ITEM: BOX BOUNDS", 0) == 0) {
+      std::istringstream flags(text.substr(16));
+      std::string f;
+      for (int a = 0; a < 3; ++a) {
+        if (!(flags >> f)) f = "pp";
+        frame.domain.periodic[static_cast<std::size_t>(a)] = f == "pp";
+        next("the box bounds");
+        std::istringstream b(text);
+        std::string lo, hi;
+        if (!(b >> lo >> hi)) fail(path, line, "expected two box bounds");
+        const double l = number(path, line, lo), h = number(path, line, hi);
+        (a == 0 ? frame.domain.lo.x : a == 1 ? frame.domain.lo.y : frame.domain.lo.z) = l;
+        (a == 0 ? frame.domain.hi.x : a == 1 ? frame.domain.hi.y : frame.domain.hi.z) = h;
+      }
+    } else if (text.rfind("ITEM: ATOMS", 0) == 0) {
+      std::istringstream h(text.substr(11));
+      std::map<std::string, std::size_t> col;
+      std::string name;
+      for (std::size_t c = 0; h >> name; ++c) col[name] = c;
+      for (const char* need : {"id", "x", "y", "z"})
+        if (!col.count(need)) fail(path, line, std::string("ITEM: ATOMS has no '") + need + "' column");
+      if (!col.count("radius") && !col.count("diameter"))
+        fail(path, line, "ITEM: ATOMS has neither a 'radius' nor a 'diameter' column");
+      auto get = [&](const std::vector<std::string>& v, const char* key, double fallback) {
+        const auto it = col.find(key);
+        return it == col.end() ? fallback : number(path, line, v[it->second]);
+      };
+      for (std::size_t n = 0; n < natoms; ++n) {
+        next("all atoms are listed");
+        std::istringstream row(text);
+        std::vector<std::string> v;
+        for (std::string t; row >> t;) v.push_back(t);
+        if (v.size() < col.size()) fail(path, line, "row has " + std::to_string(v.size()) + " of " +
+                                                        std::to_string(col.size()) + " columns");
+        DumpParticle d;
+        d.particle.id = static_cast<int64_t>(get(v, "id", 0));
+        d.type = static_cast<int>(get(v, "type", 1));
+        d.particle.radius = col.count("radius") ? get(v, "radius", 0) : 0.5 * get(v, "diameter", 0);
+        d.mass = get(v, "mass", 0);
+        d.particle.position = {get(v, "x", 0), get(v, "y", 0), get(v, "z", 0)};
+        d.particle.velocity = {get(v, "vx", 0), get(v, "vy", 0), get(v, "vz", 0)};
+        d.particle.angular_velocity = {get(v, "omegax", 0), get(v, "omegay", 0), get(v, "omegaz", 0)};
+        frame.particles.push_back(d);
+      }
+      have_atoms = true;
+      break;
+    }
+  }
+  if (!have_atoms) throw SimulationError(path + ": no 'ITEM: ATOMS' section found");
+  return frame;
+}
+
+void write_dump(const std::string& path, const DumpFrame& frame) {
+  const std::string tmp = path + ".tmp";
+  FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw SimulationError(path + ": cannot write dump file");
+  std::vector<const DumpParticle*> order;
+  for (const DumpParticle& p : frame.particles) order.push_back(&p);
+  std::sort(order.begin(), order.end(), [](auto a, auto b) { return a->particle.id < b->particle.id; });
+  const Domain& d = frame.domain;
+  std::fprintf(f, "ITEM: TIMESTEP\n%lld\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS %s %s %s\n",
+               static_cast<long long>(frame.step), order.size(), d.periodic[0] ? "pp" : "ff",
+               d.periodic[1] ? "pp" : "ff", d.periodic[2] ? "pp" : "ff");
+  std::fprintf(f, "%.17g %.17g\n%.17g %.17g\n%.17g %.17g\n", d.lo.x, d.hi.x, d.lo.y, d.hi.y, d.lo.z, d.hi.z);
+  std::fprintf(f, "ITEM: ATOMS id type radius mass x y z vx vy vz omegax omegay omegaz\n");
+  for (const DumpParticle* dp : order) {
+    const ParticleInit& p = dp->particle;
+    std::fprintf(f, "%lld %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                 static_cast<long long>(p.id), dp->type, p.radius, dp->mass, p.position.x, p.position.y,
+                 p.position.z, p.velocity.x, p.velocity.y, p.velocity.z, p.angular_velocity.x,
+                 p.angular_velocity.y, p.angular_velocity.z);
+  }
+  // Written to a temporary name and renamed, so a killed run never leaves half a file.
+  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw SimulationError(path + ": writing the dump file failed");
+}
+
+}  // namespace dilatant

@@ -1,0 +1,93 @@
+#include "dilatant/scenarios/sheared_bed.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dilatant/scenarios/packing.hpp"
+
+namespace dilatant {
+
+namespace {
+double mean_cube(double a, double b) { return (b * b * b * b - a * a * a * a) / (4 * (b - a)); }
+}  // namespace
+
+ShearedBed build_sheared_bed(const ShearedBedSpec& spec) {
+  const double pi = 3.14159265358979323846;
+  const double dmin = spec.mean_diameter * (1 - spec.diameter_spread);
+  const double dmax = spec.mean_diameter * (1 + spec.diameter_spread);
+  const double v_mean = pi / 6 * mean_cube(dmin, dmax);
+  const double area = spec.length_x * spec.length_y;
+  const double h_insert = static_cast<double>(spec.count) * v_mean / (0.25 * area);
+
+  Domain settle;
+  settle.lo = {0, 0, -dmax};
+  settle.hi = {spec.length_x, spec.length_y, h_insert + 2 * dmax};
+  settle.periodic = {true, true, false};
+  InsertionSpec ins;
+  ins.count = spec.count;
+  ins.diameter_min = dmin;
+  ins.diameter_max = dmax;
+  ins.seed = spec.seed;
+  const auto inserted = insert_random({{0, 0, 0}, {spec.length_x, spec.length_y, h_insert}}, settle, ins);
+
+  SimulationSettings s;
+  s.gravity = {0, 0, -spec.settle_gravity};
+  s.threads = spec.threads;
+  Simulation sim(settle, {spec.material}, s);
+  for (const ParticleInit& p : inserted) sim.add_particle(p);
+  sim.add_wall(Wall::plane({0, 0, 0}, {0, 0, 1}));
+  // Settled when the mean speed is far below the fall speed of one diameter.
+  const double v_settled = 0.01 * std::sqrt(spec.settle_gravity * spec.mean_diameter);
+  const double m_mean = spec.material.density * v_mean;
+  for (int chunk = 0; chunk < 200; ++chunk) {
+    sim.run(1000);
+    const double v_rms = std::sqrt(2 * sim.kinetic_energy() / (m_mean * static_cast<double>(spec.count)));
+    if (chunk >= 20 && v_rms < v_settled) break;
+  }
+
+  ShearedBed bed;
+  bed.particles = snapshot(sim);
+  double z_top = 0;
+  for (const ParticleInit& p : bed.particles) z_top = std::max(z_top, p.position.z);
+  const double layer = spec.wall_thickness * spec.mean_diameter;
+  bed.bottom_z = layer;
+  bed.top_z = z_top - layer;
+  for (ParticleInit& p : bed.particles) {
+    p.angular_velocity = {0, 0, 0};
+    if (p.position.z < bed.bottom_z) {
+      p.group = Group::kinematic;
+      p.velocity = {0, 0, 0};
+    } else if (p.position.z > bed.top_z) {
+      p.group = Group::kinematic;
+      p.velocity = {spec.wall_velocity, 0, 0};
+    } else {
+      p.velocity = {spec.wall_velocity * (p.position.z - bed.bottom_z) / (bed.top_z - bed.bottom_z), 0, 0};
+    }
+  }
+  bed.domain.lo = {0, 0, -dmax};
+  bed.domain.hi = {spec.length_x, spec.length_y, z_top + 2 * dmax};
+  bed.domain.periodic = {true, true, false};
+  return bed;
+}
+
+ShearedBed tile_bed(const ShearedBed& bed, int nx, int ny) {
+  ShearedBed out = bed;
+  out.particles.clear();
+  const double lx = bed.domain.length(0), ly = bed.domain.length(1);
+  int64_t id_span = 0;
+  for (const ParticleInit& p : bed.particles) id_span = std::max(id_span, p.id + 1);
+  int64_t tile = 0;
+  for (int ix = 0; ix < nx; ++ix)
+    for (int iy = 0; iy < ny; ++iy, ++tile)
+      for (ParticleInit p : bed.particles) {
+        p.id += tile * id_span;
+        p.position.x += ix * lx;
+        p.position.y += iy * ly;
+        out.particles.push_back(p);
+      }
+  out.domain.hi.x = bed.domain.lo.x + nx * lx;
+  out.domain.hi.y = bed.domain.lo.y + ny * ly;
+  return out;
+}
+
+}  // namespace dilatant
