@@ -1,0 +1,54 @@
+#!/bin/sh
+# Regenerate the LIGGGHTS golden data in this folder (not run in CI).
+# Needs: liggghts 3.8.0 (Debian package `liggghts`), python3 (stdlib; numpy
+# for analyse.py).  Takes about a minute on one core.
+#   sh generate.sh            # writes the dumps, reference.log and stats.txt here
+set -eu
+HERE=$(cd "$(dirname "$0")" && pwd)
+# Debian's /usr/bin/python3 has numpy; the first python3 on PATH may not
+if [ -x /usr/bin/python3 ]; then PY=${PYTHON:-/usr/bin/python3}; else PY=${PYTHON:-python3}; fi
+LIGGGHTS=${LIGGGHTS:-liggghts}
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+cd "$W"
+
+$LIGGGHTS -in /dev/null 2>&1 | head -1 > version.txt || true
+$PY "$HERE/make_initial.py" lattice.data
+$LIGGGHTS -in "$HERE/settle.in" -log settle.log > /dev/null
+
+reference() {   # $1 = settle dump, $2 = destination folder, $3 = keep step0.dump (yes/no)
+    mkdir -p "$2"
+    cp "$1" "$2/initial.dump"
+    $PY "$HERE/dump2data.py" "$1" "$W/initial.data"
+    for run in run1 run2; do
+        mkdir -p "$W/$run"
+        $LIGGGHTS -in "$HERE/reference.in" -var data "$W/initial.data" -var out "$W/$run" \
+            -log "$W/$run/log" > /dev/null
+    done
+    cmp "$W/run1/ref.500.dump" "$W/run2/ref.500.dump"   # reproducible bit for bit
+    cmp "$W/run1/ref.0.dump" "$W/run2/ref.0.dump"
+    # the state read back must equal the dumped one exactly (first 13 columns)
+    tail -n +10 "$1" | cut -d' ' -f1-13 > a.txt
+    tail -n +10 "$W/run1/ref.0.dump" | cut -d' ' -f1-13 > b.txt
+    cmp a.txt b.txt
+    # per-step trace (extra dump only, same physics) for the rebuild analysis
+    mkdir -p "$W/trace"
+    sed 's|^run  *500|dump tr all custom 1 ${out}/trace.dump id x y z\ndump_modify tr sort id format "%d %.17g %.17g %.17g"\nrun 500|' \
+        "$HERE/reference.in" > trace.in
+    $LIGGGHTS -in trace.in -var data "$W/initial.data" -var out "$W/trace" -log none > /dev/null
+    cmp "$W/run1/ref.500.dump" "$W/trace/ref.500.dump"
+    if [ "$3" = yes ]; then cp "$W/run1/ref.0.dump" "$2/step0.dump"; fi
+    cp "$W/run1/ref.500.dump" "$2/final.dump"
+    # trimmed log: header, thermo and the run summary
+    grep -v -E '^(Histogram|Nlocal|Nghost|Neighs|Memory|Setting up run)' "$W/run1/log" | grep -v '^ *$' |
+        sed -e "s|$W/||g" -e 's/, finish time .*//' > "$2/reference.log"
+    {
+        cat version.txt
+        (cd "$2" && $PY "$HERE/analyse.py" initial.dump "$W/trace/trace.dump")
+        grep -E '^(Neighbor list builds|Dangerous builds)' "$W/run1/log"
+    } > "$2/stats.txt"
+    cat "$2/stats.txt"
+}
+
+reference initial.dump "$HERE" yes                # case "agreement"
+reference initial_static.dump "$HERE/onset" no    # case "onset" (kept small: no step0.dump)
