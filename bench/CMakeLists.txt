@@ -1,0 +1,18 @@
+# Benchmarks (issue 2): Google Benchmark suite, the LIGGGHTS comparison tools.
+# The settled 7400-particle bed is cached here on first use (override: $DILATANT_BENCH_CACHE).
+set(DILATANT_BENCH_CACHE_DIR ${CMAKE_BINARY_DIR}/bench-cache)
+
+add_library(dilatant_bench_support STATIC bench_support.cpp)
+target_include_directories(dilatant_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dilatant_bench_support PUBLIC dilatant_scenarios PRIVATE dilatant_warnings)
+target_compile_definitions(dilatant_bench_support PRIVATE DILATANT_BENCH_CACHE_DIR="${DILATANT_BENCH_CACHE_DIR}")
+
+add_executable(dilatant_bench bench_main.cpp)
+target_link_libraries(dilatant_bench PRIVATE dilatant_bench_support benchmark::benchmark dilatant_warnings)
+
+add_executable(dilatant-export-bed export_bed.cpp)
+target_link_libraries(dilatant-export-bed PRIVATE dilatant_bench_support CLI11::CLI11 dilatant_warnings)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/CMakeLists.txt)
+  add_subdirectory(analysis)
+endif()

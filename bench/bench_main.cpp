@@ -1,0 +1,169 @@
+// dilatant_bench: the Google Benchmark suite of issue 2.
+//   BM_PairKernel/<law>/<scalar|simd>/threads:T  the contact kernel alone on the 7400 bed's pair list
+//   BM_NeighborBuild/7400/threads:T               cell binning + Verlet list build
+//   BM_FullStep/<N>/threads:T                     whole steps of the sheared bed (N = 7400, 44400, 1065600)
+// Set-up (settling, tiling, the first force evaluation) is outside the timed loop;
+// every benchmark uses wall-clock time, since the work runs on TBB worker threads.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <type_traits>
+
+#include "bench_support.hpp"
+#include "dilatant/kernels/simd.hpp"
+
+namespace {
+
+using namespace dilatant;
+using benchmark::Counter;
+
+const ShearedBed& bed_7400() {
+  static const ShearedBed bed = bench::load_or_build_bed();
+  return bed;
+}
+
+// A set-up simulation of the 7400 bed (particles sorted by cell, list built, first forces done).
+std::unique_ptr<Simulation> set_up_7400(int threads, ContactModel model) {
+  auto sim = bench::make_simulation(bed_7400(), bench::bench_settings(threads, model));
+  sim->setup();
+  return sim;
+}
+
+// ---- contact kernel ----------------------------------------------------------
+
+template <class Law, bool UseSimd>
+void BM_PairKernel(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const ContactModel model = std::is_same_v<Law, Hertz> ? ContactModel::hertz : ContactModel::hooke;
+  const auto sim = set_up_7400(1, model);
+  const ParticleStore& p = sim->particles();
+  const NeighborList& nl = sim->neighbors();
+  PairContacts pc = sim->pair_contacts();  // our own copy of the per-pair state and results
+  const PairParticleView pv{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
+                            p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data()};
+  PairListView lv{};
+  lv.i = nl.i.data();
+  lv.j = nl.j.data();
+  for (int c = 0; c < max_pair_constants; ++c) lv.constants[c] = pc.constants[c].data();
+  lv.friction = pc.friction.data();
+  lv.shear_x = pc.shear_x.data(), lv.shear_y = pc.shear_y.data(), lv.shear_z = pc.shear_z.data();
+  lv.touching = pc.touch.data();
+  lv.fx = pc.fx.data(), lv.fy = pc.fy.data(), lv.fz = pc.fz.data();
+  lv.tix = pc.tix.data(), lv.tiy = pc.tiy.data(), lv.tiz = pc.tiz.data();
+  lv.tjx = pc.tjx.data(), lv.tjy = pc.tjy.data(), lv.tjz = pc.tjz.data();
+  const MinimumImage box = sim->domain().minimum_image();
+  const ContactSettings& cs = sim->settings().contact;
+  const double dt = sim->settings().timestep;
+  const std::size_t pairs = nl.pair_count();
+  Scheduler sched(threads);
+
+  for (auto _ : state) {
+    // As PairContacts::compute does: fixed chunks of pairs, one kernel call per chunk.
+    sched.for_chunks(pairs, PairContacts::chunk, [&](std::size_t begin, std::size_t end) {
+      pair_forces<Law, UseSimd>(cs, pv, box, lv, begin, end, dt, true);
+    });
+    benchmark::DoNotOptimize(pc.fx.data());
+    benchmark::ClobberMemory();
+  }
+  const double n = static_cast<double>(p.size()), it = static_cast<double>(state.iterations());
+  state.counters["pairs_per_second"] = Counter(it * static_cast<double>(pairs), Counter::kIsRate);
+  state.counters["particle_steps_per_second"] = Counter(it * n, Counter::kIsRate);
+  state.counters["pairs_per_particle"] = static_cast<double>(pairs) / n;
+  state.counters["contacts_per_particle"] = bench::contacts_per_particle(*sim);
+  state.counters["bytes_per_particle"] = bench::state_bytes_per_particle(*sim);
+  state.SetLabel(std::string(UseSimd ? "simd " : "scalar ") + simd::arch_name());
+}
+
+// ---- neighbour build ---------------------------------------------------------
+
+void BM_NeighborBuild(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const auto sim = set_up_7400(1, ContactModel::hooke);
+  const ParticleStore& p = sim->particles();
+  double rmax = 0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  const double cell = 2 * rmax + sim->settings().skin;  // as Simulation::rebuild bins
+  Scheduler sched(threads);
+  CellGrid grid;
+  NeighborList nl;
+  for (auto _ : state) {
+    grid.bin(p, sim->domain(), cell);
+    nl.build(p, sim->domain(), grid, sim->settings().skin, sched);
+    benchmark::DoNotOptimize(nl.j.data());
+    benchmark::ClobberMemory();
+  }
+  const double n = static_cast<double>(p.size()), it = static_cast<double>(state.iterations());
+  state.counters["particles_per_second"] = Counter(it * n, Counter::kIsRate);
+  state.counters["pairs_per_particle"] = static_cast<double>(nl.pair_count()) / n;
+  state.counters["contacts_per_particle"] = bench::contacts_per_particle(*sim);
+  state.counters["bytes_per_particle"] = bench::state_bytes_per_particle(*sim);
+}
+
+// ---- full step ---------------------------------------------------------------
+
+struct FullStepCase {
+  const char* name;
+  int tiles_x, tiles_y;
+  int steps_per_iteration;
+  int iterations;
+};
+
+void BM_FullStep(benchmark::State& state, FullStepCase c) {
+  const int threads = static_cast<int>(state.range(0));
+  std::unique_ptr<Simulation> sim;
+  {
+    const ShearedBed bed = c.tiles_x * c.tiles_y == 1 ? bed_7400() : tile_bed(bed_7400(), c.tiles_x, c.tiles_y);
+    sim = bench::make_simulation(bed, bench::bench_settings(threads, ContactModel::hooke));
+  }
+  // No warm-up steps: the timed steps are steps 1, 2, ... from the bed's state, as in
+  // a LIGGGHTS run of the same data file (its loop time also excludes the set-up).
+  sim->setup();
+  const std::size_t builds0 = sim->neighbors().builds();
+  for (auto _ : state) sim->run(c.steps_per_iteration);
+  const double n = static_cast<double>(sim->particles().size());
+  const double steps = static_cast<double>(state.iterations()) * c.steps_per_iteration;
+  state.counters["particle_steps_per_second"] = Counter(steps * n, Counter::kIsRate);
+  state.counters["steps_per_second"] = Counter(steps, Counter::kIsRate);
+  state.counters["particles"] = n;
+  state.counters["contacts_per_particle"] = bench::contacts_per_particle(*sim);
+  state.counters["bytes_per_particle"] = bench::state_bytes_per_particle(*sim);
+  state.counters["steps_per_rebuild"] =
+      sim->neighbors().builds() > builds0 ? steps / static_cast<double>(sim->neighbors().builds() - builds0) : steps;
+  state.SetLabel(std::string("simd ") + simd::arch_name());
+}
+
+void register_all() {
+  auto threads = [](benchmark::internal::Benchmark* b) {
+    b->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+  };
+  threads(benchmark::RegisterBenchmark("BM_PairKernel/hooke/scalar", BM_PairKernel<Hooke, false>));
+  threads(benchmark::RegisterBenchmark("BM_PairKernel/hooke/simd", BM_PairKernel<Hooke, true>));
+  threads(benchmark::RegisterBenchmark("BM_PairKernel/hertz/scalar", BM_PairKernel<Hertz, false>));
+  threads(benchmark::RegisterBenchmark("BM_PairKernel/hertz/simd", BM_PairKernel<Hertz, true>));
+  threads(benchmark::RegisterBenchmark("BM_NeighborBuild/7400", BM_NeighborBuild));
+  // Fixed step counts, so every run (and repetition) times the same steps from the same state:
+  //   7400 (the study's bed): 10 x 200 = 2000 steps, as compare_liggghts.sh runs LIGGGHTS;
+  //   44400 = 2 x 3 tiles (~50k): 10 x 50 = 500 steps;
+  //   1065600 = 12 x 12 tiles (~1M): 3 x 5 = 15 steps (set-up, untimed, takes longer than that).
+  const FullStepCase cases[] = {{"7400", 1, 1, 200, 10}, {"44400", 2, 3, 50, 10}, {"1065600", 12, 12, 5, 3}};
+  for (const FullStepCase& c : cases) {
+    auto* b = benchmark::RegisterBenchmark((std::string("BM_FullStep/") + c.name).c_str(), BM_FullStep, c);
+    threads(b);
+    b->Iterations(c.iterations);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("simd_arch", simd::arch_name());
+  benchmark::AddCustomContext("bed_cache", bench::bed_cache_path());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
