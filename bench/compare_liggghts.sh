@@ -1,0 +1,155 @@
+#!/usr/bin/env bash
+# Speed of dilatant against LIGGGHTS 3.8 (and LAMMPS, if installed) on the same
+# state: the settled 7400-particle sheared bed of dilatant_bench, hooke/history with
+# the Table 1 material, dt 1 us, skin 0.1 mm, top wall particles at 1 m/s.
+# Prints a markdown table (stdout); progress goes to stderr.
+#
+#   bench/compare_liggghts.sh                 # build if needed, run, print the table
+#   bench/compare_liggghts.sh --save          # ... and write bench/results/<date>-<machine>.md
+#   options: --build-dir DIR (default: build), --steps N (LIGGGHTS/LAMMPS steps, default 2000),
+#            --repeat R (runs per code, median reported, default 3), --save, --out FILE
+#   environment: LIGGGHTS (default liggghts), LAMMPS (default lmp), PYTHON (default python3),
+#                MACHINE (label for --save; default <hostname>-<nproc>cpu)
+#
+# dilatant's numbers are BM_FullStep/7400 of dilatant_bench (2000 steps per run, set-up
+# excluded, like LIGGGHTS's "Loop time"), on 1 and 2 threads, median of the repetitions.
+set -euo pipefail
+
+HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+ROOT=$(cd "$HERE/.." && pwd)
+BUILD=$ROOT/build
+STEPS=2000
+REPEAT=3
+SAVE=no
+OUT=
+while [ $# -gt 0 ]; do
+    case $1 in
+        --build-dir) BUILD=$2; shift 2 ;;
+        --steps) STEPS=$2; shift 2 ;;
+        --repeat) REPEAT=$2; shift 2 ;;
+        --save) SAVE=yes; shift ;;
+        --out) OUT=$2; SAVE=yes; shift 2 ;;
+        -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+        *) echo "compare_liggghts.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+    esac
+done
+case $BUILD in /*) ;; *) BUILD=$ROOT/$BUILD ;; esac
+LIGGGHTS=${LIGGGHTS:-liggghts}
+LAMMPS=${LAMMPS:-lmp}
+PYTHON=${PYTHON:-python3}
+log() { echo "compare_liggghts: $*" >&2; }
+
+# ---- build ------------------------------------------------------------------
+if [ ! -f "$BUILD/CMakeCache.txt" ]; then
+    log "configuring $BUILD (Release)"
+    cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >&2
+fi
+log "building dilatant_bench and dilatant-export-bed in $BUILD"
+cmake --build "$BUILD" -j"$(nproc)" --target dilatant_bench dilatant-export-bed >&2
+BENCH=$BUILD/bench/dilatant_bench
+EXPORT=$BUILD/bench/dilatant-export-bed
+
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+
+# ---- the shared state -------------------------------------------------------
+log "exporting the cached bed (settles it first if the cache is missing: about a minute)"
+"$EXPORT" "$WORK/bed.data" >&2
+ATOMS=$(awk '/ atoms$/ { print $1; exit }' "$WORK/bed.data")
+
+LOAD0=$(cut -d' ' -f1-3 /proc/loadavg)
+median() { sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) exit 1; print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'; }
+
+# Runs an LAMMPS-family binary REPEAT times; prints "<median particle-steps/s> <neighbour builds>".
+# Its loop time is the line "Loop time of X on P procs for N steps with M atoms".
+run_lammps_family() {  # $1 = binary, $2 = input file, $3 = name for the logs
+    local r rates="" builds=""
+    for r in $(seq "$REPEAT"); do
+        (cd "$WORK" && "$1" -in "$2" -var data "$WORK/bed.data" -var steps "$STEPS" -log none \
+            > "$WORK/$3.$r.out" 2>&1) || { log "$3 failed; its output:"; tail -20 "$WORK/$3.$r.out" >&2; return 1; }
+        local rate
+        rate=$(awk '/^Loop time of/ { printf "%.6g", $9 * $12 / $4 }' "$WORK/$3.$r.out")
+        [ -n "$rate" ] || { log "$3: no 'Loop time' line"; return 1; }
+        log "$3 run $r: $rate particle-steps/s"
+        rates="$rates$rate"$'\n'
+        builds=$(awk '/^Neighbor list builds/ { print $NF }' "$WORK/$3.$r.out")
+    done
+    echo "$(printf '%s' "$rates" | median) $builds"
+}
+
+LIG_RATE= LIG_BUILDS= LIG_VERSION="not installed"
+if command -v "$LIGGGHTS" > /dev/null; then
+    log "LIGGGHTS, 1 core, $STEPS steps x $REPEAT"
+    read -r LIG_RATE LIG_BUILDS < <(run_lammps_family "$LIGGGHTS" "$HERE/liggghts/sheared_bed.in" liggghts)
+    LIG_VERSION=$(sed -n 's/^LIGGGHTS (Version \(.*\), compiled.*/\1/p' "$WORK/liggghts.1.out" | head -1)
+else
+    log "no '$LIGGGHTS' on PATH (apt-get install liggghts): LIGGGHTS row left empty"
+fi
+
+LMP_RATE= LMP_BUILDS= LMP_VERSION="not installed"
+if command -v "$LAMMPS" > /dev/null; then
+    log "LAMMPS, 1 core, $STEPS steps x $REPEAT"
+    if read -r LMP_RATE LMP_BUILDS < <(run_lammps_family "$LAMMPS" "$HERE/lammps/sheared_bed.in" lammps); then
+        LMP_VERSION=$(sed -n 's/^LAMMPS (\(.*\))$/\1/p' "$WORK/lammps.1.out" | head -1)
+    else
+        LMP_RATE=; LMP_VERSION="failed"
+    fi
+else
+    log "no '$LAMMPS' on PATH (apt-get install lammps): LAMMPS row left out"
+fi
+
+# ---- dilatant ---------------------------------------------------------------
+log "dilatant_bench BM_FullStep/7400, threads 1 and 2, $REPEAT repetitions"
+"$BENCH" --benchmark_filter='^BM_FullStep/7400/' --benchmark_repetitions="$REPEAT" \
+    --benchmark_report_aggregates_only=true --benchmark_format=json > "$WORK/dilatant.json"
+read -r DIL1 DIL2 SIMD CONTACTS REBUILD < <("$PYTHON" - "$WORK/dilatant.json" <<'EOF'
+import json, sys
+doc = json.load(open(sys.argv[1]))
+med = {b["run_name"]: b for b in doc["benchmarks"] if b.get("aggregate_name") == "median"}
+def get(threads, key):
+    return med[f"BM_FullStep/7400/threads:{threads}/real_time"][key]
+print("%.6g %.6g %s %.3g %.3g" % (get(1, "particle_steps_per_second"), get(2, "particle_steps_per_second"),
+      doc["context"].get("simd_arch", "?"), get(1, "contacts_per_particle"), get(1, "steps_per_rebuild")))
+EOF
+)
+
+# ---- the table --------------------------------------------------------------
+ratio() { [ -n "$LIG_RATE" ] && awk -v a="$1" -v b="$LIG_RATE" 'BEGIN { printf "%.2f", a / b }' || echo "-"; }
+mps() { awk -v a="$1" 'BEGIN { printf "%.2f M", a / 1e6 }'; }
+CPU=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
+COMMIT=$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)
+git -C "$ROOT" diff --quiet HEAD -- engine kernels scenarios bench 2>/dev/null || COMMIT="$COMMIT (with uncommitted changes)"
+TABLE=$WORK/table.md
+{
+    echo "# dilatant vs LIGGGHTS 3.8: sheared bed, $ATOMS particles"
+    echo
+    echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC')"
+    echo "- machine: $CPU, nproc $(nproc), load average before the runs $LOAD0"
+    echo "- dilatant: commit $COMMIT, SIMD $SIMD, Release; BM_FullStep/7400 (2000 steps per run), median of $REPEAT"
+    echo "- LIGGGHTS: $LIG_VERSION; LAMMPS: $LMP_VERSION; $STEPS steps per run, median of $REPEAT, 1 process"
+    echo "- state: dilatant-export-bed data file; hooke/history, Table 1 material, dt 1e-6 s, skin 1e-4 m, top wall particles at 1 m/s, no gravity"
+    echo
+    echo "| code | threads | particle-steps/s | ratio to LIGGGHTS |"
+    echo "|---|---:|---:|---:|"
+    [ -n "$LIG_RATE" ] && echo "| LIGGGHTS 3.8 | 1 | $(mps "$LIG_RATE") | 1.00 |"
+    [ -n "$LMP_RATE" ] && echo "| LAMMPS gran/hooke/history (constant kn = kt = 2.0277e4 N/m) | 1 | $(mps "$LMP_RATE") | $(ratio "$LMP_RATE") |"
+    echo "| dilatant | 1 | $(mps "$DIL1") | $(ratio "$DIL1") |"
+    echo "| dilatant | 2 | $(mps "$DIL2") | $(ratio "$DIL2") |"
+    echo
+    echo "dilatant 2 threads / 1 thread: $(awk -v a="$DIL2" -v b="$DIL1" 'BEGIN { printf "%.2f", a / b }')" \
+         "(issue 2 asks >= 1.8; and >= 5 for dilatant 1 thread / LIGGGHTS)."
+    echo "Contacts per particle (dilatant, after the run): $CONTACTS; steps per neighbour rebuild: dilatant $REBUILD," \
+         "LIGGGHTS $(awk -v s="$STEPS" -v b="${LIG_BUILDS:-0}" 'BEGIN { if (b > 0) printf "%.3g", s / b; else print "-" }')."
+    echo
+    echo "Reproduce: \`bench/compare_liggghts.sh\` (see bench/README.md)."
+} > "$TABLE"
+cat "$TABLE"
+
+if [ "$SAVE" = yes ]; then
+    if [ -z "$OUT" ]; then
+        mkdir -p "$HERE/results"
+        OUT=$HERE/results/$(date -u +%F)-${MACHINE:-$(hostname -s)-$(nproc)cpu}.md
+    fi
+    cp "$TABLE" "$OUT"
+    log "saved $OUT"
+fi
