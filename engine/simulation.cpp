@@ -72,6 +72,9 @@ void Simulation::setup() {
   wall_contacts_.resize(walls_.size(), store_.size());
   rebuild(true);
   compute_forces(false);
+  // The rebuild's health check cannot see overlaps yet (no contact has been
+  // evaluated); check the initial state now that it has.
+  check_health("set-up");
   set_up_ = true;
 }
 
