@@ -6,7 +6,16 @@ add_executable(dilatant_analysis_tests
   momentum_balance_test.cpp
   virial_pressure_test.cpp
   determinism_test.cpp
-  fits_test.cpp)
+  fits_test.cpp
+  pipeline_test.cpp)
 target_link_libraries(dilatant_analysis_tests PRIVATE dilatant_analysis GTest::gtest_main dilatant_warnings)
 target_include_directories(dilatant_analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(dilatant_analysis_tests)
+
+# Runs the executable (and the plot script when matplotlib is there).
+add_executable(dilatant_analysis_cli_tests cli_test.cpp)
+target_link_libraries(dilatant_analysis_cli_tests PRIVATE dilatant_analysis GTest::gtest_main dilatant_warnings)
+target_include_directories(dilatant_analysis_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dilatant_analysis_cli_tests PRIVATE DILATANT_ANALYZE="$<TARGET_FILE:dilatant-analyze>")
+add_dependencies(dilatant_analysis_cli_tests dilatant-analyze)
+gtest_discover_tests(dilatant_analysis_cli_tests)

@@ -1,0 +1,53 @@
+#pragma once
+// Everything `dilatant-analyze` can be told, from a TOML file and/or flags
+// (docs/analysis.md lists them with their defaults).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dilatant/analysis/coarse_grainer.hpp"
+#include "dilatant/analysis/fits.hpp"
+#include "dilatant/analysis/probe_layout.hpp"
+
+namespace dilatant::analysis {
+
+// Frame indices [first, last) into a file's complete frames; negative counts from the end.
+struct FrameWindow {
+  long long first = 0;
+  std::optional<long long> last;
+  static FrameWindow parse(const std::string& text);  // "first:last", either side may be empty
+  std::pair<std::size_t, std::size_t> resolve(std::size_t frame_count) const;
+};
+
+struct AnalysisConfig {
+  std::vector<std::string> inputs;
+  std::vector<std::string> labels;  // one per input, default from the file name
+  std::string out_dir;
+  bool overwrite = false;
+
+  std::string layout = "layered";  // or "hopper"
+  double cutoff_diameters = 3.0;   // c = cutoff_diameters * mean_diameter of the file
+  std::optional<double> cutoff;    // m, overrides cutoff_diameters
+  ContactWeight contact_weight = ContactWeight::line_integral;
+  FrameWindow window;
+  LayeredOptions layered;
+  HopperOptions hopper;
+  int threads = 0;  // 0: all cores
+
+  double fit_I_min = 0.0;
+  double fit_I_max = 1e300;
+  BootstrapOptions bootstrap;
+  std::string reference_fits;  // fits.json of another run: its mu_s classifies, its lines are drawn
+
+  bool plot = false;
+  std::string python = "/usr/bin/python3";
+  std::string plot_script;  // default: plot_profiles.py next to the sources
+};
+
+// Reads a TOML file into `config` (keys in docs/analysis.md); unknown keys are errors.
+void load_toml_config(const std::string& path, AnalysisConfig& config);
+
+ContactWeight parse_contact_weight(const std::string& text);
+
+}  // namespace dilatant::analysis

@@ -1,0 +1,117 @@
+#!/usr/bin/python3
+"""Figures of a dilatant-analyze output directory, in the style of the study (Figs. 2-4).
+
+    /usr/bin/python3 plot_profiles.py OUT_DIR
+
+Reads OUT_DIR/profiles.csv and OUT_DIR/fits.json (all numbers come from the C++ stage;
+this script only draws) and writes OUT_DIR/phi_I.png and OUT_DIR/mu_I.png, each with a
+linear and a semi-log panel. Markers are filled where mu < mu_s, open elsewhere; the
+fitted phi(I) line and mu(I) curve are drawn solid, reference ones (--reference-fits)
+dashed. Needs matplotlib and numpy (Debian: python3-matplotlib, python3-numpy).
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+except ImportError as error:  # say what is missing instead of a traceback
+    sys.exit(f"plot_profiles.py: {error}; use Debian's /usr/bin/python3 with python3-matplotlib")
+
+MARKERS = ["o", "s", "^", "D", "v", "<", ">", "p", "h", "*"]
+
+
+def read_profiles(path):
+    series = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            def value(key):
+                text = row[key]
+                return float(text) if text else math.nan
+
+            s = series.setdefault(row["series"], {"I": [], "phi": [], "mu": [], "I_se": [], "phi_se": [],
+                                                  "mu_se": [], "below": []})
+            for key in ("I", "phi", "mu", "I_se", "phi_se", "mu_se"):
+                s[key].append(value(key))
+            s["below"].append(row["below_mu_s"] == "1")
+    return {name: {k: np.array(v) for k, v in s.items()} for name, s in series.items()}
+
+
+def draw_points(ax, profiles, quantity):
+    for k, (name, s) in enumerate(profiles.items()):
+        marker = MARKERS[k % len(MARKERS)]
+        colour = f"C{k % 10}"
+        ok = np.isfinite(s["I"]) & np.isfinite(s[quantity]) & (s["I"] > 0)
+        for below, face in ((False, "none"), (True, colour)):
+            sel = ok & (s["below"] == below)
+            if not sel.any():
+                continue
+            # Standard errors as thin bars behind the markers.
+            ax.errorbar(s["I"][sel], s[quantity][sel], xerr=np.nan_to_num(s["I_se"][sel]),
+                        yerr=np.nan_to_num(s[quantity + "_se"][sel]), fmt="none", ecolor=colour,
+                        elinewidth=0.5, alpha=0.6, zorder=1)
+            ax.plot(s["I"][sel], s[quantity][sel], marker, mfc=face, mec=colour, ms=5, zorder=2,
+                    label=name if not below else None)
+
+
+def curve_range(profiles):
+    values = np.concatenate([s["I"][np.isfinite(s["I"]) & (s["I"] > 0)] for s in profiles.values()])
+    if values.size == 0:
+        return np.array([1e-3, 1.0])
+    return np.geomspace(values.min() * 0.8, values.max() * 1.25, 200)
+
+
+def figure(profiles, fits, quantity, out_path):
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    I = curve_range(profiles)
+    ref = fits["classification"]
+    for ax, log in zip(axes, (False, True)):
+        draw_points(ax, profiles, quantity)
+        if quantity == "phi":
+            if fits["phi_I"]["ok"]:
+                p = fits["phi_I"]
+                ax.plot(I, p["phi_c"] - p["A"] * I, "k-", lw=1,
+                        label=f"fit: $\\phi_c$={p['phi_c']:.3f}, A={p['A']:.3f}")
+            if ref["source"] != "fit":
+                ax.plot(I, ref["ref_phi_c"] - ref["ref_A"] * I, "k--", lw=1, label="reference")
+            ax.set_ylabel(r"$\phi$")
+        else:
+            if fits["mu_I"]["ok"]:
+                m = fits["mu_I"]
+                ax.plot(I, m["mu_s"] + (m["mu_2"] - m["mu_s"]) / (m["I_0"] / I + 1), "k-", lw=1,
+                        label=f"fit: $\\mu_s$={m['mu_s']:.3f}, $I_0$={m['I_0']:.3g}, $\\mu_2$={m['mu_2']:.3f}")
+            if ref["source"] != "fit":
+                ax.plot(I, ref["ref_mu_s"] + (ref["ref_mu_2"] - ref["ref_mu_s"]) / (ref["ref_I_0"] / I + 1), "k--",
+                        lw=1, label="reference")
+            ax.set_ylabel(r"$\mu$")
+        ax.set_xlabel(r"$I$")
+        if log:
+            ax.set_xscale("log")
+        ax.set_title("semi-log" if log else "linear", fontsize=9)
+    axes[0].legend(fontsize=7, frameon=False)
+    fig.text(0.5, 0.005, r"filled markers: $\mu < \mu_s$", ha="center", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=150)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    out = sys.argv[1]
+    profiles = read_profiles(os.path.join(out, "profiles.csv"))
+    with open(os.path.join(out, "fits.json")) as f:
+        fits = json.load(f)
+    figure(profiles, fits, "phi", os.path.join(out, "phi_I.png"))
+    figure(profiles, fits, "mu", os.path.join(out, "mu_I.png"))
+    print(f"wrote {os.path.join(out, 'phi_I.png')}, {os.path.join(out, 'mu_I.png')}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,64 @@
+#include <stdexcept>
+#include <tbb/task_arena.h>
+
+#include "dilatant/analysis/cg_frame.hpp"
+#include "dilatant/analysis/coarse_grainer.hpp"
+#include "dilatant/analysis/pipeline.hpp"
+#include "dilatant/analysis/profile_accumulator.hpp"
+#include "dilatant/io/frame_reader.hpp"
+
+namespace dilatant::analysis {
+
+namespace {
+
+ProbeLayout make_layout(const io::FrameReader& reader, const std::vector<std::int64_t>& steps, double cutoff,
+                        const AnalysisConfig& config) {
+  const PeriodicBox box = PeriodicBox::from_domain(reader.metadata().domain);
+  if (config.layout == "hopper") return hopper_layout(box, config.hopper);
+  if (config.layout != "layered") throw std::invalid_argument("layout '" + config.layout + "' is not layered or hopper");
+  FreeExtent walls;
+  if (!config.layered.z_min || !config.layered.z_max) {
+    // Walls from the free particles: a cheap pre-pass reading positions only.
+    io::FrameParts positions_only;
+    positions_only.velocity = positions_only.angular_velocity = false;
+    positions_only.contacts = positions_only.wall_contacts = false;
+    for (std::int64_t step : steps) walls.include(reader.read(step, positions_only));
+  }
+  const auto [z_min, z_max] = layered_z_range(walls, cutoff, config.layered);
+  return layered_layout(box, z_min, z_max, config.layered);
+}
+
+}  // namespace
+
+Profile analyze_file(const std::string& path, const std::string& label, const AnalysisConfig& config) {
+  const io::FrameReader reader(path);
+  const io::RunMetadata& meta = reader.metadata();
+  const double cutoff = config.cutoff.value_or(config.cutoff_diameters * meta.domain.mean_diameter);
+  if (!(cutoff > 0.0)) throw std::invalid_argument(path + ": no mean_diameter in /domain; give --cutoff");
+  if (!(meta.domain.density > 0.0)) throw std::invalid_argument(path + ": /domain density must be positive");
+
+  const auto [first, last] = config.window.resolve(reader.steps().size());
+  const std::vector<std::int64_t> steps(reader.steps().begin() + static_cast<long>(first),
+                                        reader.steps().begin() + static_cast<long>(last));
+  if (steps.empty()) throw std::invalid_argument(path + ": the window holds no frames");
+  const ProbeLayout layout = make_layout(reader, steps, cutoff, config);
+
+  io::FrameParts parts;
+  parts.angular_velocity = false;
+  ProfileAccumulator accumulator(layout, meta.domain.density);
+  for (std::int64_t step : steps) {
+    const CgFrame frame = make_cg_frame(reader.read(step, parts), meta.domain);
+    const CoarseGrainer grainer(frame, cutoff, config.contact_weight);
+    accumulator.add_frame(grainer.at(layout.points));
+  }
+  Profile profile = accumulator.finish();
+  profile.series = label;
+  profile.source = path;
+  profile.scenario = meta.scenario;
+  profile.cutoff = cutoff;
+  profile.first_step = steps.front();
+  profile.last_step = steps.back();
+  return profile;
+}
+
+}  // namespace dilatant::analysis
