@@ -26,6 +26,15 @@ struct ContactForces {
   Vec3<T> torque_j;
 };
 
+/// -x as an exact IEEE sign flip for T = double and SIMD batches alike. xsimd 8.1
+/// implements unary minus on AVX-512 as 0 - x, which turns -(+0) into +0, so the
+/// SIMD kernel's zeros (e.g. the shear of a frictionless sliding contact) would
+/// differ in sign from the scalar reference's.
+template <class T>
+inline T negated(const T& x) {
+  return T(-1.0) * x;
+}
+
 template <class T>
 inline Vec3<T> select(const decltype(T() > T())& m, const Vec3<T>& a, const Vec3<T>& b) {
   return {simd::select(m, a.x, b.x), simd::select(m, a.y, b.y), simd::select(m, a.z, b.z)};
@@ -51,7 +60,7 @@ inline ContactForces<T> contact_response(const ContactSettings& s, const T* c, c
     trial = trial + T(dt) * vtr;
     trial = trial - dot(trial, k.en) * k.en;  // projection only: magnitude not kept
   }
-  Vec3<T> ft = (-n.kt) * trial;
+  Vec3<T> ft = negated(n.kt) * trial;
   const T ft_shear = simd::sqrt(dot(ft, ft));
   const T ft_friction = mu * simd::abs(n.force);
   const auto sliding = ft_shear > ft_friction;
@@ -61,15 +70,15 @@ inline ContactForces<T> contact_response(const ContactSettings& s, const T* c, c
   const Vec3<T> ft_stick = ft - n.gamma_t * vtr;
   ft = select<T>(sliding, ft_slide, ft_stick);
   if (update_history) {
-    const Vec3<T> spring_slide{-ft_slide.x / n.kt, -ft_slide.y / n.kt, -ft_slide.z / n.kt};
+    const Vec3<T> spring_slide{negated(ft_slide.x) / n.kt, negated(ft_slide.y) / n.kt, negated(ft_slide.z) / n.kt};
     shear = select<T>(sliding, spring_slide, trial);
   }
 
   ContactForces<T> out;
   out.force = n.force * k.en + ft;
   const Vec3<T> enxft = cross(k.en, ft);
-  out.torque_i = (-k.cri) * enxft;
-  out.torque_j = (-k.crj) * enxft;
+  out.torque_i = negated(k.cri) * enxft;
+  out.torque_j = negated(k.crj) * enxft;
   return out;
 }
 
