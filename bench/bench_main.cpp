@@ -129,8 +129,7 @@ void BM_FullStep(benchmark::State& state, FullStepCase c) {
   state.counters["particles"] = n;
   state.counters["contacts_per_particle"] = bench::contacts_per_particle(*sim);
   state.counters["bytes_per_particle"] = bench::state_bytes_per_particle(*sim);
-  state.counters["steps_per_rebuild"] =
-      sim->neighbors().builds() > builds0 ? steps / static_cast<double>(sim->neighbors().builds() - builds0) : steps;
+  state.counters["rebuilds_per_1000_steps"] = 1000.0 * static_cast<double>(sim->neighbors().builds() - builds0) / steps;
   state.SetLabel(std::string("simd ") + simd::arch_name());
 }
 
@@ -146,8 +145,8 @@ void register_all() {
   // Fixed step counts, so every run (and repetition) times the same steps from the same state:
   //   7400 (the study's bed): 10 x 200 = 2000 steps, as compare_liggghts.sh runs LIGGGHTS;
   //   44400 = 2 x 3 tiles (~50k): 10 x 50 = 500 steps;
-  //   1065600 = 12 x 12 tiles (~1M): 3 x 5 = 15 steps (set-up, untimed, takes longer than that).
-  const FullStepCase cases[] = {{"7400", 1, 1, 200, 10}, {"44400", 2, 3, 50, 10}, {"1065600", 12, 12, 5, 3}};
+  //   1065600 = 12 x 12 tiles (~1M): 5 x 20 = 100 steps (about 20 s per thread count, plus set-up).
+  const FullStepCase cases[] = {{"7400", 1, 1, 200, 10}, {"44400", 2, 3, 50, 10}, {"1065600", 12, 12, 20, 5}};
   for (const FullStepCase& c : cases) {
     auto* b = benchmark::RegisterBenchmark((std::string("BM_FullStep/") + c.name).c_str(), BM_FullStep, c);
     threads(b);

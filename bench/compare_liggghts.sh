@@ -58,58 +58,56 @@ log "exporting the cached bed (settles it first if the cache is missing: about a
 ATOMS=$(awk '/ atoms$/ { print $1; exit }' "$WORK/bed.data")
 
 LOAD0=$(cut -d' ' -f1-3 /proc/loadavg)
+if awk -v l="${LOAD0%% *}" 'BEGIN { exit !(l > 0.5) }'; then
+    log "warning: load average $LOAD0 before the runs: other work on this machine will distort the numbers"
+fi
 median() { sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) exit 1; print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'; }
 
-# Runs an LAMMPS-family binary REPEAT times; prints "<median particle-steps/s> <neighbour builds>".
-# Its loop time is the line "Loop time of X on P procs for N steps with M atoms".
-run_lammps_family() {  # $1 = binary, $2 = input file, $3 = name for the logs
-    local r rates="" builds=""
-    for r in $(seq "$REPEAT"); do
-        (cd "$WORK" && "$1" -in "$2" -var data "$WORK/bed.data" -var steps "$STEPS" -log none \
-            > "$WORK/$3.$r.out" 2>&1) || { log "$3 failed; its output:"; tail -20 "$WORK/$3.$r.out" >&2; return 1; }
-        local rate
-        rate=$(awk '/^Loop time of/ { printf "%.6g", $9 * $12 / $4 }' "$WORK/$3.$r.out")
-        [ -n "$rate" ] || { log "$3: no 'Loop time' line"; return 1; }
-        log "$3 run $r: $rate particle-steps/s"
-        rates="$rates$rate"$'\n'
-        builds=$(awk '/^Neighbor list builds/ { print $NF }' "$WORK/$3.$r.out")
-    done
-    echo "$(printf '%s' "$rates" | median) $builds"
+# One run of a LAMMPS-family binary; prints its particle-steps/s, from the line
+# "Loop time of X on P procs for N steps with M atoms".
+run_lammps_family() {  # $1 = binary, $2 = input file, $3 = log name
+    (cd "$WORK" && "$1" -in "$2" -var data "$WORK/bed.data" -var steps "$STEPS" -log none > "$WORK/$3.out" 2>&1) ||
+        { log "$3 failed; its output:"; tail -20 "$WORK/$3.out" >&2; return 1; }
+    awk '/^Loop time of/ { printf "%.6g\n", $9 * $12 / $4; found = 1 } END { exit !found }' "$WORK/$3.out" ||
+        { log "$3: no 'Loop time' line in its output"; return 1; }
 }
 
-LIG_RATE= LIG_BUILDS= LIG_VERSION="not installed"
-if command -v "$LIGGGHTS" > /dev/null; then
-    log "LIGGGHTS, 1 core, $STEPS steps x $REPEAT"
-    read -r LIG_RATE LIG_BUILDS < <(run_lammps_family "$LIGGGHTS" "$HERE/liggghts/sheared_bed.in" liggghts)
-    LIG_VERSION=$(sed -n 's/^LIGGGHTS (Version \(.*\), compiled.*/\1/p' "$WORK/liggghts.1.out" | head -1)
-else
-    log "no '$LIGGGHTS' on PATH (apt-get install liggghts): LIGGGHTS row left empty"
-fi
+HAVE_LIG=no HAVE_LMP=no LIG_VERSION="not installed" LMP_VERSION="not installed"
+command -v "$LIGGGHTS" > /dev/null && HAVE_LIG=yes || log "no '$LIGGGHTS' on PATH (apt-get install liggghts): no LIGGGHTS row"
+command -v "$LAMMPS" > /dev/null && HAVE_LMP=yes || log "no '$LAMMPS' on PATH (apt-get install lammps): no LAMMPS row"
 
-LMP_RATE= LMP_BUILDS= LMP_VERSION="not installed"
-if command -v "$LAMMPS" > /dev/null; then
-    log "LAMMPS, 1 core, $STEPS steps x $REPEAT"
-    if read -r LMP_RATE LMP_BUILDS < <(run_lammps_family "$LAMMPS" "$HERE/lammps/sheared_bed.in" lammps); then
-        LMP_VERSION=$(sed -n 's/^LAMMPS (\(.*\))$/\1/p' "$WORK/lammps.1.out" | head -1)
-    else
-        LMP_RATE=; LMP_VERSION="failed"
+# The codes take turns within each round, so a change in machine load hits all of them.
+: > "$WORK/liggghts.rates"; : > "$WORK/lammps.rates"
+for r in $(seq "$REPEAT"); do
+    rate=
+    if [ "$HAVE_LIG" = yes ]; then
+        rate=$(run_lammps_family "$LIGGGHTS" "$HERE/liggghts/sheared_bed.in" "liggghts.$r") && echo "$rate" >> "$WORK/liggghts.rates"
+        log "round $r: LIGGGHTS, 1 core, $STEPS steps: ${rate:-failed} particle-steps/s"
     fi
-else
-    log "no '$LAMMPS' on PATH (apt-get install lammps): LAMMPS row left out"
-fi
+    rate=
+    if [ "$HAVE_LMP" = yes ]; then
+        rate=$(run_lammps_family "$LAMMPS" "$HERE/lammps/sheared_bed.in" "lammps.$r") && echo "$rate" >> "$WORK/lammps.rates"
+        log "round $r: LAMMPS, 1 core, $STEPS steps: ${rate:-failed} particle-steps/s"
+    fi
+    log "round $r: dilatant_bench BM_FullStep/7400, threads 1 and 2"
+    "$BENCH" --benchmark_filter='^BM_FullStep/7400/' --benchmark_format=json > "$WORK/dilatant.$r.json"
+done
+LOAD1=$(cut -d' ' -f1-3 /proc/loadavg)
+LIG_RATE=$(median < "$WORK/liggghts.rates" || true)
+LMP_RATE=$(median < "$WORK/lammps.rates" || true)
+LIG_BUILDS=$(awk '/^Neighbor list builds/ { print $NF }' "$WORK/liggghts.1.out" 2>/dev/null || true)
+[ "$HAVE_LIG" = yes ] && LIG_VERSION=$(sed -n 's/^LIGGGHTS (Version \(.*\), compiled.*/\1/p' "$WORK/liggghts.1.out" | head -1)
+[ "$HAVE_LMP" = yes ] && LMP_VERSION=$(sed -n 's/^LAMMPS (\(.*\))$/\1/p' "$WORK/lammps.1.out" | head -1)
 
-# ---- dilatant ---------------------------------------------------------------
-log "dilatant_bench BM_FullStep/7400, threads 1 and 2, $REPEAT repetitions"
-"$BENCH" --benchmark_filter='^BM_FullStep/7400/' --benchmark_repetitions="$REPEAT" \
-    --benchmark_report_aggregates_only=true --benchmark_format=json > "$WORK/dilatant.json"
-read -r DIL1 DIL2 SIMD CONTACTS REBUILD < <("$PYTHON" - "$WORK/dilatant.json" <<'EOF'
-import json, sys
-doc = json.load(open(sys.argv[1]))
-med = {b["run_name"]: b for b in doc["benchmarks"] if b.get("aggregate_name") == "median"}
-def get(threads, key):
-    return med[f"BM_FullStep/7400/threads:{threads}/real_time"][key]
-print("%.6g %.6g %s %.3g %.3g" % (get(1, "particle_steps_per_second"), get(2, "particle_steps_per_second"),
-      doc["context"].get("simd_arch", "?"), get(1, "contacts_per_particle"), get(1, "steps_per_rebuild")))
+read -r DIL1 DIL2 SIMD CONTACTS REBUILD < <("$PYTHON" - "$WORK"/dilatant.*.json <<'EOF'
+import json, statistics, sys
+runs = [json.load(open(p)) for p in sys.argv[1:]]
+def values(threads, key):  # run names look like BM_FullStep/7400/threads:1/iterations:10/real_time
+    return [b[key] for d in runs for b in d["benchmarks"]
+            if b["run_name"].startswith(f"BM_FullStep/7400/threads:{threads}/")]
+med = lambda t, k: statistics.median(values(t, k))
+print("%.6g %.6g %s %.3g %.3g" % (med(1, "particle_steps_per_second"), med(2, "particle_steps_per_second"),
+      runs[0]["context"].get("simd_arch", "?"), med(1, "contacts_per_particle"), 1000.0 / max(med(1, "rebuilds_per_1000_steps"), 1e-9)))
 EOF
 )
 
@@ -124,9 +122,10 @@ TABLE=$WORK/table.md
     echo "# dilatant vs LIGGGHTS 3.8: sheared bed, $ATOMS particles"
     echo
     echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC')"
-    echo "- machine: $CPU, nproc $(nproc), load average before the runs $LOAD0"
+    echo "- machine: $CPU, nproc $(nproc); load average before the runs $LOAD0, after $LOAD1"
     echo "- dilatant: commit $COMMIT, SIMD $SIMD, Release; BM_FullStep/7400 (2000 steps per run), median of $REPEAT"
     echo "- LIGGGHTS: $LIG_VERSION; LAMMPS: $LMP_VERSION; $STEPS steps per run, median of $REPEAT, 1 process"
+    echo "- the codes took turns in each of the $REPEAT rounds; all from the same state"
     echo "- state: dilatant-export-bed data file; hooke/history, Table 1 material, dt 1e-6 s, skin 1e-4 m, top wall particles at 1 m/s, no gravity"
     echo
     echo "| code | threads | particle-steps/s | ratio to LIGGGHTS |"
