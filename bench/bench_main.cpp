@@ -24,55 +24,51 @@ const ShearedBed& bed_7400() {
   return bed;
 }
 
-// A set-up simulation of the 7400 bed (particles sorted by cell, list built, first forces done).
-std::unique_ptr<Simulation> set_up_7400(int threads, ContactModel model) {
+// A set-up simulation of the 7400 bed (particles sorted by cell, list built, first
+// forces done), and the heap bytes per particle it holds.
+std::unique_ptr<Simulation> set_up_7400(int threads, ContactModel model, double& bytes_per_particle) {
+  const std::size_t heap0 = bench::heap_bytes_in_use();
   auto sim = bench::make_simulation(bed_7400(), bench::bench_settings(threads, model));
   sim->setup();
+  bytes_per_particle = (static_cast<double>(bench::heap_bytes_in_use()) - static_cast<double>(heap0)) /
+                       static_cast<double>(sim->particles().size());
   return sim;
 }
 
 // ---- contact kernel ----------------------------------------------------------
 
+// One force pass over the pair list as the step makes it: PairContacts::compute, which
+// runs pair_forces<Law, UseSimd> over the list in fixed chunks on the Scheduler.
+// Positions stay put; tangential histories are advanced (update_history = true).
 template <class Law, bool UseSimd>
 void BM_PairKernel(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const ContactModel model = std::is_same_v<Law, Hertz> ? ContactModel::hertz : ContactModel::hooke;
-  const auto sim = set_up_7400(1, model);
-  const ParticleStore& p = sim->particles();
+  double bytes = 0;
+  const auto sim = set_up_7400(1, model, bytes);
+  ParticleStore p = sim->particles();      // our own copies: the pass writes forces and histories
+  PairContacts pc = sim->pair_contacts();
   const NeighborList& nl = sim->neighbors();
-  PairContacts pc = sim->pair_contacts();  // our own copy of the per-pair state and results
-  const PairParticleView pv{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
-                            p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data()};
-  PairListView lv{};
-  lv.i = nl.i.data();
-  lv.j = nl.j.data();
-  for (int c = 0; c < max_pair_constants; ++c) lv.constants[c] = pc.constants[c].data();
-  lv.friction = pc.friction.data();
-  lv.shear_x = pc.shear_x.data(), lv.shear_y = pc.shear_y.data(), lv.shear_z = pc.shear_z.data();
-  lv.touching = pc.touch.data();
-  lv.fx = pc.fx.data(), lv.fy = pc.fy.data(), lv.fz = pc.fz.data();
-  lv.tix = pc.tix.data(), lv.tiy = pc.tiy.data(), lv.tiz = pc.tiz.data();
-  lv.tjx = pc.tjx.data(), lv.tjy = pc.tjy.data(), lv.tjz = pc.tjz.data();
+  const SimulationSettings& ss = sim->settings();
+  PairForceSettings fs;
+  fs.model = model;
+  fs.contact = ss.contact;
+  fs.use_simd = UseSimd;
+  fs.timestep = ss.timestep;
   const MinimumImage box = sim->domain().minimum_image();
-  const ContactSettings& cs = sim->settings().contact;
-  const double dt = sim->settings().timestep;
-  const std::size_t pairs = nl.pair_count();
   Scheduler sched(threads);
 
   for (auto _ : state) {
-    // As PairContacts::compute does: fixed chunks of pairs, one kernel call per chunk.
-    sched.for_chunks(pairs, PairContacts::chunk, [&](std::size_t begin, std::size_t end) {
-      pair_forces<Law, UseSimd>(cs, pv, box, lv, begin, end, dt, true);
-    });
-    benchmark::DoNotOptimize(pc.fx.data());
+    pc.compute(nl, p, box, fs, true, sched);
     benchmark::ClobberMemory();
   }
   const double n = static_cast<double>(p.size()), it = static_cast<double>(state.iterations());
-  state.counters["pairs_per_second"] = Counter(it * static_cast<double>(pairs), Counter::kIsRate);
+  const double pairs = static_cast<double>(nl.pair_count());
+  state.counters["pairs_per_second"] = Counter(it * pairs, Counter::kIsRate);
   state.counters["particle_steps_per_second"] = Counter(it * n, Counter::kIsRate);
-  state.counters["pairs_per_particle"] = static_cast<double>(pairs) / n;
+  state.counters["pairs_per_particle"] = pairs / n;
   state.counters["contacts_per_particle"] = bench::contacts_per_particle(*sim);
-  state.counters["bytes_per_particle"] = bench::state_bytes_per_particle(*sim);
+  state.counters["bytes_per_particle"] = bytes;
   state.SetLabel(std::string(UseSimd ? "simd " : "scalar ") + simd::arch_name());
 }
 
@@ -80,7 +76,8 @@ void BM_PairKernel(benchmark::State& state) {
 
 void BM_NeighborBuild(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
-  const auto sim = set_up_7400(1, ContactModel::hooke);
+  double bytes = 0;
+  const auto sim = set_up_7400(1, ContactModel::hooke, bytes);
   const ParticleStore& p = sim->particles();
   double rmax = 0;
   for (double r : p.radius) rmax = std::max(rmax, r);
@@ -91,14 +88,13 @@ void BM_NeighborBuild(benchmark::State& state) {
   for (auto _ : state) {
     grid.bin(p, sim->domain(), cell);
     nl.build(p, sim->domain(), grid, sim->settings().skin, sched);
-    benchmark::DoNotOptimize(nl.j.data());
     benchmark::ClobberMemory();
   }
   const double n = static_cast<double>(p.size()), it = static_cast<double>(state.iterations());
   state.counters["particles_per_second"] = Counter(it * n, Counter::kIsRate);
   state.counters["pairs_per_particle"] = static_cast<double>(nl.pair_count()) / n;
   state.counters["contacts_per_particle"] = bench::contacts_per_particle(*sim);
-  state.counters["bytes_per_particle"] = bench::state_bytes_per_particle(*sim);
+  state.counters["bytes_per_particle"] = bytes;
 }
 
 // ---- full step ---------------------------------------------------------------
@@ -112,9 +108,11 @@ struct FullStepCase {
 
 void BM_FullStep(benchmark::State& state, FullStepCase c) {
   const int threads = static_cast<int>(state.range(0));
+  const ShearedBed& base = bed_7400();  // read before the heap baseline: it is not the Simulation's
+  const std::size_t heap0 = bench::heap_bytes_in_use();
   std::unique_ptr<Simulation> sim;
   {
-    const ShearedBed bed = c.tiles_x * c.tiles_y == 1 ? bed_7400() : tile_bed(bed_7400(), c.tiles_x, c.tiles_y);
+    const ShearedBed bed = c.tiles_x * c.tiles_y == 1 ? base : tile_bed(base, c.tiles_x, c.tiles_y);
     sim = bench::make_simulation(bed, bench::bench_settings(threads, ContactModel::hooke));
   }
   // No warm-up steps: the timed steps are steps 1, 2, ... from the bed's state, as in
@@ -128,7 +126,7 @@ void BM_FullStep(benchmark::State& state, FullStepCase c) {
   state.counters["steps_per_second"] = Counter(steps, Counter::kIsRate);
   state.counters["particles"] = n;
   state.counters["contacts_per_particle"] = bench::contacts_per_particle(*sim);
-  state.counters["bytes_per_particle"] = bench::state_bytes_per_particle(*sim);
+  state.counters["bytes_per_particle"] = (static_cast<double>(bench::heap_bytes_in_use()) - static_cast<double>(heap0)) / n;
   state.counters["rebuilds_per_1000_steps"] = 1000.0 * static_cast<double>(sim->neighbors().builds() - builds0) / steps;
   state.SetLabel(std::string("simd ") + simd::arch_name());
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <thread>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include "dilatant/engine/error.hpp"
@@ -20,11 +21,6 @@ namespace dilatant::bench {
 namespace {
 
 constexpr std::size_t bed_count = 7400;
-
-template <class V>
-double bytes_of(const V& v) {
-  return static_cast<double>(v.size() * sizeof(typename V::value_type));
-}
 
 // Reads the cached bed into `bed`; false when the file is missing or unusable.
 bool read_cached(const std::string& path, ShearedBed& bed) {
@@ -120,22 +116,9 @@ std::unique_ptr<Simulation> make_simulation(const ShearedBed& bed, const Simulat
   return sim;
 }
 
-double state_bytes_per_particle(const Simulation& sim) {
-  const ParticleStore& p = sim.particles();
-  double b = bytes_of(p.id);
-  for (const auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz, &p.tx,
-                        &p.ty, &p.tz, &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia})
-    b += bytes_of(*v);
-  b += bytes_of(p.material) + bytes_of(p.group);
-  const NeighborList& nl = sim.neighbors();
-  b += bytes_of(nl.i) + bytes_of(nl.j) + bytes_of(nl.row_start) + bytes_of(nl.column_start) +
-       bytes_of(nl.column_pairs);
-  const PairContacts& c = sim.pair_contacts();
-  for (const auto& v : c.constants) b += bytes_of(v);
-  for (const auto* v : {&c.friction, &c.shear_x, &c.shear_y, &c.shear_z, &c.touch, &c.fx, &c.fy, &c.fz, &c.tix,
-                        &c.tiy, &c.tiz, &c.tjx, &c.tjy, &c.tjz})
-    b += bytes_of(*v);
-  return p.size() ? b / static_cast<double>(p.size()) : 0.0;
+std::size_t heap_bytes_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
 }
 
 double contacts_per_particle(const Simulation& sim) {

@@ -30,9 +30,10 @@ SimulationSettings bench_settings(int threads, ContactModel model = ContactModel
 /// A simulation of `bed` with every particle added (not yet set up).
 std::unique_ptr<Simulation> make_simulation(const ShearedBed& bed, const SimulationSettings& settings);
 
-/// Bytes held by the particle store, the neighbour list and the pair contact state
-/// (the arrays the step streams through), divided by the particle count.
-double state_bytes_per_particle(const Simulation& sim);
+/// Heap bytes in use now (glibc mallinfo2: the main arena plus mmapped blocks). The
+/// difference across building and running a Simulation is what it holds: particle
+/// store, cell grid, neighbour list, contact state and scratch, whatever their layout.
+std::size_t heap_bytes_in_use();
 
 /// Touching pairs times two over particles: the mean coordination number.
 double contacts_per_particle(const Simulation& sim);
