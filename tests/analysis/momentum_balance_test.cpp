@@ -78,7 +78,10 @@ TEST_P(MomentumBalance, StaticColumnBalancesGravity) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Weights, MomentumBalance,
-                         ::testing::Values(ContactWeight::line_integral, ContactWeight::contact_point));
+                         ::testing::Values(ContactWeight::line_integral, ContactWeight::contact_point),
+                         [](const ::testing::TestParamInfo<ContactWeight>& info) {
+                           return info.param == ContactWeight::line_integral ? "LineIntegral" : "ContactPoint";
+                         });
 
 }  // namespace
 }  // namespace dilatant::analysis::test
