@@ -79,8 +79,8 @@ TEST_P(MomentumBalance, StaticColumnBalancesGravity) {
 
 INSTANTIATE_TEST_SUITE_P(Weights, MomentumBalance,
                          ::testing::Values(ContactWeight::line_integral, ContactWeight::contact_point),
-                         [](const ::testing::TestParamInfo<ContactWeight>& info) {
-                           return info.param == ContactWeight::line_integral ? "LineIntegral" : "ContactPoint";
+                         [](const ::testing::TestParamInfo<ContactWeight>& param_info) {
+                           return param_info.param == ContactWeight::line_integral ? "LineIntegral" : "ContactPoint";
                          });
 
 }  // namespace
