@@ -61,6 +61,11 @@ LOAD0=$(cut -d' ' -f1-3 /proc/loadavg)
 if awk -v l="${LOAD0%% *}" 'BEGIN { exit !(l > 0.5) }'; then
     log "warning: load average $LOAD0 before the runs: other work on this machine will distort the numbers"
 fi
+# CPU seconds: the whole machine's busy time, and this script's children's time (bash `times`).
+machine_busy() { awk -v hz="$(getconf CLK_TCK)" '/^cpu / { printf "%.2f", ($2 + $3 + $4 + $7 + $8 + $9) / hz }' /proc/stat; }
+# `times` must run in this shell, not in a $(...) subshell, to see its children.
+own_cpu() { awk 'NR == 2 { gsub(/[ms]/, " "); print $1 * 60 + $2 + $3 * 60 + $4 }' "$1"; }
+times > "$WORK/times.0"; BUSY0=$(machine_busy) WALL0=$(date +%s.%N)
 median() { sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) exit 1; print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'; }
 
 # One run of a LAMMPS-family binary; prints its particle-steps/s, from the line
@@ -93,6 +98,10 @@ for r in $(seq "$REPEAT"); do
     "$BENCH" --benchmark_filter='^BM_FullStep/7400/' --benchmark_format=json > "$WORK/dilatant.$r.json"
 done
 LOAD1=$(cut -d' ' -f1-3 /proc/loadavg)
+times > "$WORK/times.1"
+OTHERS=$(awk -v b0="$BUSY0" -v b1="$(machine_busy)" -v o0="$(own_cpu "$WORK/times.0")" -v o1="$(own_cpu "$WORK/times.1")" -v w0="$WALL0" -v w1="$(date +%s.%N)" \
+    -v n="$(nproc)" 'BEGIN { x = ((b1 - b0) - (o1 - o0)) / ((w1 - w0) * n); printf "%.0f", 100 * (x < 0 ? 0 : x) }')
+log "other processes used about $OTHERS % of the machine's CPU time during the runs"
 LIG_RATE=$(median < "$WORK/liggghts.rates" || true)
 LMP_RATE=$(median < "$WORK/lammps.rates" || true)
 LIG_BUILDS=$(awk '/^Neighbor list builds/ { print $NF }' "$WORK/liggghts.1.out" 2>/dev/null || true)
@@ -106,6 +115,9 @@ def values(threads, key):  # run names look like BM_FullStep/7400/threads:1/iter
     return [b[key] for d in runs for b in d["benchmarks"]
             if b["run_name"].startswith(f"BM_FullStep/7400/threads:{threads}/")]
 med = lambda t, k: statistics.median(values(t, k))
+for t in (1, 2):
+    print(f"compare_liggghts: dilatant {t} thread(s): " + " ".join("%.4g" % v for v in values(t, "particle_steps_per_second")),
+          file=sys.stderr)
 print("%.6g %.6g %s %.3g %.3g" % (med(1, "particle_steps_per_second"), med(2, "particle_steps_per_second"),
       runs[0]["context"].get("simd_arch", "?"), med(1, "contacts_per_particle"), 1000.0 / max(med(1, "rebuilds_per_1000_steps"), 1e-9)))
 EOF
@@ -122,7 +134,8 @@ TABLE=$WORK/table.md
     echo "# dilatant vs LIGGGHTS 3.8: sheared bed, $ATOMS particles"
     echo
     echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC')"
-    echo "- machine: $CPU, nproc $(nproc); load average before the runs $LOAD0, after $LOAD1"
+    echo "- machine: $CPU, nproc $(nproc); load average before the runs $LOAD0, after $LOAD1;" \
+         "other processes used about $OTHERS % of all cores' time during the runs"
     echo "- dilatant: commit $COMMIT, SIMD $SIMD, Release; BM_FullStep/7400 (2000 steps per run), median of $REPEAT"
     echo "- LIGGGHTS: $LIG_VERSION; LAMMPS: $LMP_VERSION; $STEPS steps per run, median of $REPEAT, 1 process"
     echo "- the codes took turns in each of the $REPEAT rounds; all from the same state"
