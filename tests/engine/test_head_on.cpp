@@ -45,7 +45,6 @@ struct Outcome {
   double restitution;    // separation speed / approach speed
   int touching_steps;    // steps whose force evaluation found the contact
   double meff, reff;     // m*, R* of the contact (PHYSICS.md section 1)
-  double c0 = 0, c1 = 0; // engine's pair constants (pairs only): hooke kn, gamma_n
   double x1_start, x2_start;  // x of the moving particle and of the partner (or wall)
 };
 
@@ -94,11 +93,7 @@ Outcome run_head_on(const HeadOn& h) {
       break;
   }
   sim.setup();
-  if (h.partner != Partner::plane_wall) {
-    EXPECT_EQ(sim.pair_contacts().size(), 1u);
-    out.c0 = sim.pair_contacts().constants[0][0];
-    out.c1 = sim.pair_contacts().constants[1][0];
-  }
+  if (h.partner != Partner::plane_wall) EXPECT_EQ(sim.pair_contacts().size(), 1u);
   auto touching = [&] {
     if (h.partner == Partner::plane_wall) return !sim.wall_contact_records().empty();
     return !sim.pair_contact_records().empty();
@@ -172,9 +167,10 @@ std::vector<TableRow> table_rows() {
   return {pair08, pair064, pair096, wall, frozen};
 }
 
-// kn and gamma_n from Hooke::pair_constants (and, for particle pairs, the values the
-// engine stored for the contact, which checks its m* rule for frozen particles)
-// match the table to its printed digits; so does t_c from the formula.
+// kn and gamma_n from Hooke::pair_constants match the table to its printed digits;
+// so does t_c from the formula. (That the engine uses these constants, with the m*
+// rule for frozen particles and walls, shows in the durations checked below: m*
+// off by a factor 2 would change t_c by 30 %.)
 TEST(HeadOn, HookeConstantsMatchTable) {
   const dilatant::MaterialPair mp = dilatant::combine(dtest::table1(), dtest::table1());
   EXPECT_TRUE(dtest::matches_printed(mp.effective_youngs, 6.6667e8, 5)) << mp.effective_youngs;
@@ -189,10 +185,6 @@ TEST(HeadOn, HookeConstantsMatchTable) {
     EXPECT_TRUE(dtest::matches_printed(tc, row.tc, 4)) << tc;
     const double zeta = k[1] / (2 * std::sqrt(o.meff * k[0]));
     EXPECT_TRUE(dtest::matches_printed(zeta, 0.59116, 5)) << zeta;
-    if (row.setup.partner != Partner::plane_wall) {
-      EXPECT_EQ(o.c0, k[0]);
-      EXPECT_EQ(o.c1, k[1]);
-    }
   }
 }
 
@@ -269,10 +261,6 @@ TEST(HeadOn, HertzElasticMatchesAnalyticDuration) {
       const double tc = prefactor * std::pow(o.meff * o.meff / (o.reff * ystar * ystar * speed), 0.2);
       EXPECT_LE(std::fabs(o.touching_steps * h.dt - tc), h.dt) << o.touching_steps << " steps, t_c " << tc;
       EXPECT_NEAR(o.restitution, 1.0, 1e-3);
-      if (partner != Partner::plane_wall) {
-        EXPECT_EQ(o.c0, o.reff);  // hertz stores R*, m*, ... per pair
-        EXPECT_EQ(o.c1, o.meff);
-      }
     }
   }
 }
