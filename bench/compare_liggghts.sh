@@ -7,7 +7,8 @@
 #   bench/compare_liggghts.sh                 # build if needed, run, print the table
 #   bench/compare_liggghts.sh --save          # ... and write bench/results/<date>-<machine>.md
 #   options: --build-dir DIR (default: build), --steps N (LIGGGHTS/LAMMPS steps, default 2000),
-#            --repeat R (runs per code, median reported, default 3), --save, --out FILE
+#            --repeat R (runs per code, median reported, default 3), --save, --out FILE,
+#            --sizes (also time BM_FullStep at 7400, 44400 and 1065600 particles: about 2 minutes more)
 #   environment: LIGGGHTS (default liggghts), LAMMPS (default lmp), PYTHON (default python3),
 #                MACHINE (label for --save; default <hostname>-<nproc>cpu)
 #
@@ -21,6 +22,7 @@ BUILD=$ROOT/build
 STEPS=2000
 REPEAT=3
 SAVE=no
+SIZES=no
 OUT=
 while [ $# -gt 0 ]; do
     case $1 in
@@ -28,8 +30,9 @@ while [ $# -gt 0 ]; do
         --steps) STEPS=$2; shift 2 ;;
         --repeat) REPEAT=$2; shift 2 ;;
         --save) SAVE=yes; shift ;;
+        --sizes) SIZES=yes; shift ;;
         --out) OUT=$2; SAVE=yes; shift 2 ;;
-        -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
         *) echo "compare_liggghts.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     esac
 done
@@ -97,6 +100,10 @@ for r in $(seq "$REPEAT"); do
     log "round $r: dilatant_bench BM_FullStep/7400, threads 1 and 2"
     "$BENCH" --benchmark_filter='^BM_FullStep/7400/' --benchmark_format=json > "$WORK/dilatant.$r.json"
 done
+if [ "$SIZES" = yes ]; then
+    log "dilatant_bench BM_FullStep at every size (the 1M bed needs about 1 GB)"
+    "$BENCH" --benchmark_filter='^BM_FullStep/' --benchmark_format=json > "$WORK/sizes.json"
+fi
 LOAD1=$(cut -d' ' -f1-3 /proc/loadavg)
 times > "$WORK/times.1"
 OTHERS=$(awk -v b0="$BUSY0" -v b1="$(machine_busy)" -v o0="$(own_cpu "$WORK/times.0")" -v o1="$(own_cpu "$WORK/times.1")" -v w0="$WALL0" -v w1="$(date +%s.%N)" \
@@ -153,7 +160,24 @@ TABLE=$WORK/table.md
     echo "Contacts per particle (dilatant, after the run): $CONTACTS; steps per neighbour rebuild: dilatant $REBUILD," \
          "LIGGGHTS $(awk -v s="$STEPS" -v b="${LIG_BUILDS:-0}" 'BEGIN { if (b > 0) printf "%.3g", s / b; else print "-" }')."
     echo
-    echo "Reproduce: \`bench/compare_liggghts.sh\` (see bench/README.md)."
+    if [ "$SIZES" = yes ]; then
+        echo
+        echo "## dilatant full step against bed size (BM_FullStep, same density, tiled 7400 bed)"
+        echo
+        "$PYTHON" - "$WORK/sizes.json" <<'EOF'
+import json, sys
+doc = json.load(open(sys.argv[1]))
+print("| particles | threads | steps timed | particle-steps/s | contacts/particle | bytes/particle |")
+print("|---:|---:|---:|---:|---:|---:|")
+for b in doc["benchmarks"]:
+    threads = b["run_name"].split("threads:")[1].split("/")[0]
+    steps = b["iterations"] * b["steps_per_second"] * b["real_time"] / {"ms": 1e3, "s": 1, "us": 1e6}[b["time_unit"]]
+    print("| %d | %s | %.0f | %.2f M | %.2f | %.0f |" % (b["particles"], threads, steps,
+          b["particle_steps_per_second"] / 1e6, b["contacts_per_particle"], b["bytes_per_particle"]))
+EOF
+    fi
+    echo
+    echo "Reproduce: \`bench/compare_liggghts.sh$([ "$SIZES" = yes ] && echo " --sizes")\` (see bench/README.md)."
 } > "$TABLE"
 cat "$TABLE"
 
