@@ -9,12 +9,12 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
                          Scheduler& s) {
   const std::size_t n = p.size();
   const std::size_t chunks = (n + chunk - 1) / chunk;
-  std::vector<std::vector<int64_t>> chunk_j(chunks);
+  std::vector<std::vector<int32_t>> chunk_j(chunks);
   std::vector<int64_t> count(n + 1, 0);
   const MinimumImage box = domain.minimum_image();
 
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
-    std::vector<int64_t>& out = chunk_j[begin / chunk];
+    std::vector<int32_t>& out = chunk_j[begin / chunk];
     std::array<std::size_t, 27> cells{};
     for (std::size_t a = begin; a < end; ++a) {
       const int nc = grid.neighbour_cells(grid.cell_of_particle(a), cells);
@@ -29,7 +29,7 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
           dy -= box.length[1] * std::nearbyint(dy * box.inverse[1]);
           dz -= box.length[2] * std::nearbyint(dz * box.inverse[2]);
           const double cut = p.radius[a] + p.radius[bb] + skin;
-          if (dx * dx + dy * dy + dz * dz <= cut * cut) out.push_back(*b);
+          if (dx * dx + dy * dy + dz * dz <= cut * cut) out.push_back(static_cast<int32_t>(*b));
         }
       }
       // Rows sorted by j: a canonical order that does not depend on the cell layout.
@@ -44,21 +44,27 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   i.resize(pairs);
   j.resize(pairs);
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
-    const std::vector<int64_t>& src = chunk_j[begin / chunk];
+    const std::vector<int32_t>& src = chunk_j[begin / chunk];
     std::size_t k = static_cast<std::size_t>(row_start[begin]);
     std::copy(src.begin(), src.end(), j.begin() + static_cast<std::ptrdiff_t>(k));
     for (std::size_t a = begin; a < end; ++a)
-      for (int64_t m = row_start[a]; m < row_start[a + 1]; ++m) i[static_cast<std::size_t>(m)] = static_cast<int64_t>(a);
+      for (int64_t m = row_start[a]; m < row_start[a + 1]; ++m) i[static_cast<std::size_t>(m)] = static_cast<int32_t>(a);
   });
 
   // Transpose: for each particle, its pairs as j, in increasing pair order.
   column_start.assign(n + 1, 0);
   for (std::size_t k = 0; k < pairs; ++k) ++column_start[static_cast<std::size_t>(j[k]) + 1];
   for (std::size_t a = 0; a < n; ++a) column_start[a + 1] += column_start[a];
-  column_pairs.resize(pairs);
+  column_slots.resize(pairs);
   std::vector<int64_t> fill(column_start.begin(), column_start.end() - 1);
   for (std::size_t k = 0; k < pairs; ++k)
-    column_pairs[static_cast<std::size_t>(fill[static_cast<std::size_t>(j[k])]++)] = static_cast<int64_t>(k);
+    column_slots[static_cast<std::size_t>(fill[static_cast<std::size_t>(j[k])]++)] = static_cast<int32_t>(k);
+
+  task_start.assign(1, 0);
+  for (std::size_t a = 0; a < n; ++a)
+    if (static_cast<std::size_t>(row_start[a + 1] - row_start[task_start.back()]) >= task_slots)
+      task_start.push_back(a + 1);
+  if (task_start.back() != n) task_start.push_back(n);
 
   x0_.assign(p.x.begin(), p.x.end());
   y0_.assign(p.y.begin(), p.y.end());
@@ -83,6 +89,22 @@ bool NeighborList::needs_rebuild(const ParticleStore& p, Scheduler& s) const {
     moved[begin / check_chunk] = any;
   });
   return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
+}
+
+}  // namespace dilatant
+
+namespace dilatant {
+
+void NeighborList::save(BinaryWriter& w) const {
+  w.array(i), w.array(j), w.array(row_start), w.array(column_start), w.array(column_slots), w.array(task_start);
+  w.array(x0_), w.array(y0_), w.array(z0_);
+  w.value(skin_), w.value(builds_);
+}
+
+void NeighborList::load(BinaryReader& r) {
+  r.array(i), r.array(j), r.array(row_start), r.array(column_start), r.array(column_slots), r.array(task_start);
+  r.array(x0_), r.array(y0_), r.array(z0_);
+  r.value(skin_), r.value(builds_);
 }
 
 }  // namespace dilatant

@@ -21,6 +21,8 @@ double effective_mass(const ParticleStore& p, std::size_t a, std::size_t b) {
   return p.mass[a] * p.mass[b] / (p.mass[a] + p.mass[b]);
 }
 
+constexpr std::size_t slot_chunk = 4096;
+
 }  // namespace
 
 void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const std::vector<MaterialPair>& materials,
@@ -28,93 +30,129 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const s
                          const std::vector<CarriedHistory>& carried, const std::vector<int64_t>& index_of_id,
                          Scheduler& sched) {
   const std::size_t n = nl.pair_count();
-  for (auto* v : {&friction, &shear_x, &shear_y, &shear_z, &touch, &fx, &fy, &fz, &tix, &tiy, &tiz, &tjx, &tjy, &tjz})
-    v->assign(n, 0.0);
+  for (auto* v : {&friction_, &shear_x_, &shear_y_, &shear_z_}) v->assign(n, 0.0);
+  j_side_.assign(n, JSide{});
+  contact_of_slot_.assign(n, 0);
+  for (auto& v : res_) v.resize(n);
+  for (auto* v : {&touching_slot_, &touching_i_, &touching_j_, &separated_}) v->resize(n);
+  flag_.assign(n, 0);
+
   with_contact_law(s.model, [&](auto law) {
     using Law = decltype(law);
-    for (int c = 0; c < max_pair_constants; ++c) constants[c].assign(c < Law::constant_count ? n : 0, 0.0);
-    sched.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
+    for (int c = 0; c < max_pair_constants; ++c) constants_[c].assign(c < Law::constant_count ? n : 0, 0.0);
+    sched.for_chunks(n, slot_chunk, [&](std::size_t begin, std::size_t end) {
       for (std::size_t k = begin; k < end; ++k) {
         const auto a = static_cast<std::size_t>(nl.i[k]);
         const auto b = static_cast<std::size_t>(nl.j[k]);
         const MaterialPair& m = materials[static_cast<std::size_t>(p.material[a] * material_count + p.material[b])];
         const double reff = p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
         const auto c = Law::pair_constants(s.contact, m, reff, effective_mass(p, a, b));
-        for (int q = 0; q < Law::constant_count; ++q) constants[q][k] = c[static_cast<std::size_t>(q)];
-        friction[k] = m.friction;
+        for (int q = 0; q < Law::constant_count; ++q) constants_[q][k] = c[static_cast<std::size_t>(q)];
+        friction_[k] = m.friction;
       }
     });
   });
 
-  // Restore histories. Each carried pair lands in its own slot, so chunks do not collide.
-  auto find_in_row = [&](std::size_t a, int64_t b) -> int64_t {
+  // Restore histories and touch flags. Each carried pair lands in its own slot.
+  auto find_in_row = [&](std::size_t a, int32_t b) -> int64_t {
     const auto first = nl.j.begin() + nl.row_start[a];
     const auto last = nl.j.begin() + nl.row_start[a + 1];
     const auto it = std::lower_bound(first, last, b);
     return (it != last && *it == b) ? static_cast<int64_t>(it - nl.j.begin()) : -1;
   };
-  sched.for_chunks(carried.size(), chunk, [&](std::size_t begin, std::size_t end) {
+  sched.for_chunks(carried.size(), slot_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c) {
       const CarriedHistory& h = carried[c];
-      const int64_t a = index_of_id[static_cast<std::size_t>(h.id_i)];
-      const int64_t b = index_of_id[static_cast<std::size_t>(h.id_j)];
+      const auto a = static_cast<int32_t>(index_of_id[static_cast<std::size_t>(h.id_i)]);
+      const auto b = static_cast<int32_t>(index_of_id[static_cast<std::size_t>(h.id_j)]);
       // The pair may now be stored the other way round: shear flips sign with i and j.
       const bool same_order = a < b;
       const int64_t k = same_order ? find_in_row(static_cast<std::size_t>(a), b) : find_in_row(static_cast<std::size_t>(b), a);
       if (k < 0) continue;  // cannot happen for a touching pair: it lies within the skin
       const double sign = same_order ? 1.0 : -1.0;
       const auto kk = static_cast<std::size_t>(k);
-      shear_x[kk] = sign * h.shear.x;
-      shear_y[kk] = sign * h.shear.y;
-      shear_z[kk] = sign * h.shear.z;
+      shear_x_[kk] = sign * h.shear.x;
+      shear_y_[kk] = sign * h.shear.y;
+      shear_z_[kk] = sign * h.shear.z;
+      flag_[kk] = 1;
     }
   });
 }
 
-PairListView PairContacts::view(const NeighborList& nl) {
-  PairListView v{};
-  v.i = nl.i.data();
-  v.j = nl.j.data();
-  for (int c = 0; c < max_pair_constants; ++c) v.constants[c] = constants[c].data();
-  v.friction = friction.data();
-  v.shear_x = shear_x.data(), v.shear_y = shear_y.data(), v.shear_z = shear_z.data();
-  v.touching = touch.data();
-  v.fx = fx.data(), v.fy = fy.data(), v.fz = fz.data();
-  v.tix = tix.data(), v.tiy = tiy.data(), v.tiz = tiz.data();
-  v.tjx = tjx.data(), v.tjy = tjy.data(), v.tjz = tjz.data();
-  return v;
-}
-
-void PairContacts::compute(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
+void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box,
                            const PairForceSettings& s, bool update_history, Scheduler& sched) {
   const PairParticleView pv{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
                             p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data()};
-  const PairListView lv = view(nl);
+  PairStateView sv{};
+  for (int c = 0; c < max_pair_constants; ++c) sv.constants[c] = constants_[c].data();
+  sv.friction = friction_.data();
+  sv.shear_x = shear_x_.data(), sv.shear_y = shear_y_.data(), sv.shear_z = shear_z_.data();
+  const bool zero_separated = s.contact.history == HistoryMode::zero_on_separation;
+  const std::size_t tasks = nl.task_start.size() - 1;
+
   with_contact_law(s.model, [&](auto law) {
     using Law = decltype(law);
-    sched.for_chunks(nl.pair_count(), chunk, [&](std::size_t begin, std::size_t end) {
+    sched.for_chunks(tasks, 1, [&](std::size_t task, std::size_t) {
+      const std::size_t pa = nl.task_start[task], pb = nl.task_start[task + 1];
+      const auto sa = static_cast<std::size_t>(nl.row_start[pa]);
+      const auto sb = static_cast<std::size_t>(nl.row_start[pb]);
+      const TouchingList t{touching_slot_.data() + sa, touching_i_.data() + sa, touching_j_.data() + sa};
+      std::size_t separated = 0;
+      const std::size_t count =
+          s.use_simd ? find_touching<true>(pv, box, nl.i.data(), nl.j.data(), sa, sb, flag_.data(), t,
+                                           separated_.data() + sa, separated)
+                     : find_touching<false>(pv, box, nl.i.data(), nl.j.data(), sa, sb, flag_.data(), t,
+                                            separated_.data() + sa, separated);
+      if (zero_separated && update_history)
+        for (std::size_t q = 0; q < separated; ++q) {
+          const auto k = static_cast<std::size_t>(separated_[sa + q]);
+          shear_x_[k] = shear_y_[k] = shear_z_[k] = 0;
+        }
+      const ContactResults r{res_[0].data() + sa, res_[1].data() + sa, res_[2].data() + sa,
+                             res_[3].data() + sa, res_[4].data() + sa, res_[5].data() + sa,
+                             res_[6].data() + sa, res_[7].data() + sa, res_[8].data() + sa};
       if (s.use_simd)
-        pair_forces<Law, true>(s.contact, pv, box, lv, begin, end, s.timestep, update_history);
+        touching_pair_forces<Law, true>(s.contact, pv, box, sv, t, count, r, s.timestep, update_history);
       else
-        pair_forces<Law, false>(s.contact, pv, box, lv, begin, end, s.timestep, update_history);
+        touching_pair_forces<Law, false>(s.contact, pv, box, sv, t, count, r, s.timestep, update_history);
+
+      // Contacts as i, in slot order; particles of this task only.
+      for (std::size_t n = pa; n < pb; ++n) p.fx[n] = p.fy[n] = p.fz[n] = p.tx[n] = p.ty[n] = p.tz[n] = 0;
+      for (std::size_t c = 0; c < count; ++c) {
+        const auto i = static_cast<std::size_t>(t.i[c]);
+        const auto k = static_cast<std::size_t>(t.slot[c]);
+        p.fx[i] += r.fx[c], p.fy[i] += r.fy[c], p.fz[i] += r.fz[c];
+        p.tx[i] += r.tix[c], p.ty[i] += r.tiy[c], p.tz[i] += r.tiz[c];
+        j_side_[sa + c] = {{-r.fx[c], -r.fy[c], -r.fz[c]}, {r.tjx[c], r.tjy[c], r.tjz[c]}};
+        contact_of_slot_[k] = static_cast<int32_t>(sa + c);
+      }
     });
   });
 }
 
-void PairContacts::sum_on_particle(const NeighborList& nl, std::size_t n, Vec3d& force, Vec3d& torque) const {
-  Vec3d f{0, 0, 0}, t{0, 0, 0};
-  for (int64_t m = nl.row_start[n]; m < nl.row_start[n + 1]; ++m) {
-    const auto k = static_cast<std::size_t>(m);
-    f.x += fx[k], f.y += fy[k], f.z += fz[k];
-    t.x += tix[k], t.y += tiy[k], t.z += tiz[k];
-  }
+void PairContacts::add_as_j(const NeighborList& nl, std::size_t n, Vec3d& force, Vec3d& torque) const {
   for (int64_t m = nl.column_start[n]; m < nl.column_start[n + 1]; ++m) {
-    const auto k = static_cast<std::size_t>(nl.column_pairs[static_cast<std::size_t>(m)]);
-    f.x -= fx[k], f.y -= fy[k], f.z -= fz[k];
-    t.x += tjx[k], t.y += tjy[k], t.z += tjz[k];
+    const auto k = static_cast<std::size_t>(nl.column_slots[static_cast<std::size_t>(m)]);
+    if (!flag_[k]) continue;
+    const JSide& c = j_side_[static_cast<std::size_t>(contact_of_slot_[k])];
+    force.x += c.force[0], force.y += c.force[1], force.z += c.force[2];
+    torque.x += c.torque[0], torque.y += c.torque[1], torque.z += c.torque[2];
   }
-  force = f;
-  torque = t;
+}
+
+void PairContacts::save(BinaryWriter& w) const {
+  for (const auto& c : constants_) w.array(c);
+  w.array(friction_), w.array(shear_x_), w.array(shear_y_), w.array(shear_z_), w.array(flag_);
+  w.array(j_side_), w.array(contact_of_slot_);
+}
+
+void PairContacts::load(BinaryReader& r) {
+  for (auto& c : constants_) r.array(c);
+  r.array(friction_), r.array(shear_x_), r.array(shear_y_), r.array(shear_z_), r.array(flag_);
+  r.array(j_side_), r.array(contact_of_slot_);
+  const std::size_t n = flag_.size();
+  for (auto& v : res_) v.resize(n);
+  for (auto* v : {&touching_slot_, &touching_i_, &touching_j_, &separated_}) v->resize(n);
 }
 
 }  // namespace dilatant

@@ -6,7 +6,8 @@ namespace dilatant {
 
 void ParticleStore::add(const ParticleInit& p, double density) {
   const double pi = 3.14159265358979323846;
-  const double m = density * 4.0 / 3.0 * pi * p.radius * p.radius * p.radius;
+  // LIGGGHTS's expression and order, so a state run in both codes has the same masses.
+  const double m = p.mass > 0 ? p.mass : 4.0 * pi / 3.0 * p.radius * p.radius * p.radius * density;
   id.push_back(p.id);
   x.push_back(p.position.x), y.push_back(p.position.y), z.push_back(p.position.z);
   vx.push_back(p.velocity.x), vy.push_back(p.velocity.y), vz.push_back(p.velocity.z);
@@ -15,8 +16,7 @@ void ParticleStore::add(const ParticleInit& p, double density) {
   tx.push_back(0), ty.push_back(0), tz.push_back(0);
   radius.push_back(p.radius);
   mass.push_back(m);
-  inv_mass.push_back(1.0 / m);
-  inv_inertia.push_back(1.0 / (0.4 * m * p.radius * p.radius));  // solid sphere
+  inertia.push_back(0.4 * m * p.radius * p.radius);
   material.push_back(p.material);
   group.push_back(p.group);
 }
@@ -25,7 +25,20 @@ template <class F>
 void ParticleStore::for_each_field(F&& f) {
   f(id), f(x), f(y), f(z), f(vx), f(vy), f(vz), f(wx), f(wy), f(wz);
   f(fx), f(fy), f(fz), f(tx), f(ty), f(tz);
-  f(radius), f(mass), f(inv_mass), f(inv_inertia), f(material), f(group);
+  f(radius), f(mass), f(inertia), f(material), f(group);
+}
+
+template <class F>
+void ParticleStore::for_each_field(F&& f) const {
+  const_cast<ParticleStore*>(this)->for_each_field([&](const auto& v) { f(v); });
+}
+
+void ParticleStore::save(BinaryWriter& w) const {
+  for_each_field([&](const auto& v) { w.array(v); });
+}
+
+void ParticleStore::load(BinaryReader& r) {
+  for_each_field([&](auto& v) { r.array(v); });
 }
 
 void ParticleStore::permute(const std::vector<std::size_t>& order) {

@@ -107,8 +107,8 @@ void Simulation::compute_forces(bool update_history) {
   const int nmat = static_cast<int>(materials_.size());
   scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {
-      Vec3d f, t;
-      pairs_.sum_on_particle(neighbors_, n, f, t);
+      Vec3d f = store_.force(n), t = store_.torque(n);
+      pairs_.add_as_j(neighbors_, n, f, t);
       if (store_.is_free(n)) {
         const double m = store_.mass[n];
         f.x += m * g.x, f.y += m * g.y, f.z += m * g.z;
@@ -228,11 +228,64 @@ double Simulation::kinetic_energy() const {
   double e = 0;
   for (std::size_t n = 0; n < store_.size(); ++n) {
     if (!store_.is_free(n)) continue;
-    const double m = store_.mass[n], r = store_.radius[n];
-    e += 0.5 * m * dot(store_.velocity(n), store_.velocity(n));
-    e += 0.5 * 0.4 * m * r * r * dot(store_.angular_velocity(n), store_.angular_velocity(n));
+    e += 0.5 * store_.mass[n] * dot(store_.velocity(n), store_.velocity(n));
+    e += 0.5 * store_.inertia[n] * dot(store_.angular_velocity(n), store_.angular_velocity(n));
   }
   return e;
+}
+
+}  // namespace dilatant
+
+namespace dilatant {
+
+namespace {
+constexpr uint64_t checkpoint_magic = 0x544b43544e414c49ULL;  // "ILANTCKT"
+constexpr uint32_t checkpoint_version = 1;
+}  // namespace
+
+void Simulation::save_checkpoint(const std::string& path) const {
+  if (!set_up_) throw SimulationError(path + ": nothing to checkpoint before the first step");
+  const std::string tmp = path + ".tmp";
+  {
+    BinaryWriter w(tmp);
+    w.value(checkpoint_magic), w.value(checkpoint_version);
+    w.value(step_), w.value(time_);
+    w.value(static_cast<uint64_t>(walls_.size()));
+    for (const Wall& wall : walls_) w.value(wall.origin);
+    store_.save(w);
+    neighbors_.save(w);
+    pairs_.save(w);
+    wall_contacts_.save(w);
+    w.finish();
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw SimulationError(path + ": cannot move the checkpoint in place");
+}
+
+void Simulation::load_checkpoint(const std::string& path) {
+  if (set_up_ || store_.size() != 0)
+    throw SimulationError(path + ": load a checkpoint into a fresh simulation without particles");
+  BinaryReader r(path);
+  uint64_t magic = 0;
+  uint32_t version = 0;
+  r.value(magic), r.value(version);
+  if (magic != checkpoint_magic) throw SimulationError(path + ": not a dilatant checkpoint");
+  if (version != checkpoint_version)
+    throw SimulationError(path + ": checkpoint version " + std::to_string(version) + ", this build reads " +
+                          std::to_string(checkpoint_version));
+  r.value(step_), r.value(time_);
+  uint64_t walls = 0;
+  r.value(walls);
+  if (walls != walls_.size())
+    throw SimulationError(path + ": checkpoint has " + std::to_string(walls) + " walls, this run " +
+                          std::to_string(walls_.size()));
+  for (Wall& wall : walls_) r.value(wall.origin);
+  store_.load(r);
+  neighbors_.load(r);
+  pairs_.load(r);
+  wall_contacts_.resize(walls_.size(), store_.size());
+  wall_contacts_.load(r);
+  update_index_of_id();
+  set_up_ = true;
 }
 
 }  // namespace dilatant

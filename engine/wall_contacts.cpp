@@ -1,6 +1,9 @@
 #include "dilatant/engine/wall_contacts.hpp"
 
 #include <cmath>
+#include <string>
+
+#include "dilatant/engine/error.hpp"
 
 #include "dilatant/kernels/contact_response.hpp"
 
@@ -12,6 +15,19 @@ void for_each_array(WallContacts::State& s, F&& f) {
   f(s.shear_x), f(s.shear_y), f(s.shear_z), f(s.fx), f(s.fy), f(s.fz), f(s.px), f(s.py), f(s.pz), f(s.touching);
 }
 }  // namespace
+
+void WallContacts::save(BinaryWriter& w) const {
+  w.value(static_cast<uint64_t>(state_.size()));
+  for (const State& s : state_) for_each_array(const_cast<State&>(s), [&](auto& v) { w.array(v); });
+}
+
+void WallContacts::load(BinaryReader& r) {
+  uint64_t n = 0;
+  r.value(n);
+  if (n != state_.size()) throw SimulationError("checkpoint has " + std::to_string(n) + " walls, this run " +
+                                                std::to_string(state_.size()));
+  for (State& s : state_) for_each_array(s, [&](auto& v) { r.array(v); });
+}
 
 void WallContacts::resize(std::size_t walls, std::size_t particles) {
   state_.resize(walls);

@@ -1,5 +1,6 @@
 // dilatant-demo: builds a dense bed between frozen particle walls, shears it and
 // reports what the engine did (throughput, contacts, the velocity profile).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -13,17 +14,38 @@
 #include "dilatant/scenarios/packing.hpp"
 #include "dilatant/scenarios/sheared_bed.hpp"
 
+namespace {
+dilatant::ShearedBed load_bed(const std::string& path) {
+  const dilatant::DumpFrame f = dilatant::read_dump(path);
+  dilatant::ShearedBed bed;
+  bed.domain = f.domain;
+  bed.bottom_z = f.domain.hi.z;
+  bed.top_z = f.domain.lo.z;
+  for (const auto& d : f.particles) {
+    dilatant::ParticleInit p = d.particle;
+    p.group = d.type == 1 ? dilatant::Group::free : dilatant::Group::kinematic;
+    if (p.group == dilatant::Group::free) {
+      bed.bottom_z = std::min(bed.bottom_z, p.position.z);
+      bed.top_z = std::max(bed.top_z, p.position.z);
+    }
+    bed.particles.push_back(p);
+  }
+  return bed;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"dilatant demo: settle a dense bed, shear it between particle walls, report"};
   dilatant::ShearedBedSpec spec;
   int64_t steps = 20000;
-  std::string dump;
+  std::string dump, state;
   app.add_option("--count", spec.count, "particles, wall particles included")->capture_default_str();
   app.add_option("--steps", steps, "shear steps of 1 us after settling")->capture_default_str();
   app.add_option("--threads", spec.threads, "worker threads")->capture_default_str();
   app.add_option("--seed", spec.seed, "random seed of the packing")->capture_default_str();
   app.add_option("--wall-velocity", spec.wall_velocity, "top wall velocity along x [m/s]")->capture_default_str();
   app.add_option("--dump", dump, "write the final state as a LIGGGHTS dump file");
+  app.add_option("--state", state, "start from this dump (type 1 free, 2 kinematic) instead of settling");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -32,7 +54,7 @@ int main(int argc, char** argv) {
     std::printf("settling %zu particles (%.1f x %.1f mm periodic, diameters %.2f-%.2f mm)...\n", spec.count,
                 spec.length_x * 1e3, spec.length_y * 1e3, spec.mean_diameter * (1 - spec.diameter_spread) * 1e3,
                 spec.mean_diameter * (1 + spec.diameter_spread) * 1e3);
-    const dilatant::ShearedBed bed = dilatant::build_sheared_bed(spec);
+    const dilatant::ShearedBed bed = state.empty() ? dilatant::build_sheared_bed(spec) : load_bed(state);
     const double settle_s = std::chrono::duration<double>(clock::now() - t0).count();
     std::printf("settled in %.1f s wall time; bed between z = %.2f and %.2f mm\n", settle_s, bed.bottom_z * 1e3,
                 bed.top_z * 1e3);

@@ -10,3 +10,12 @@ add_executable(engine_tests
   engine/test_determinism.cpp)
 target_link_libraries(engine_tests PRIVATE dilatant_engine GTest::gtest_main dilatant_warnings)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
+
+# Golden runs of LIGGGHTS 3.8 (committed data, so LIGGGHTS need not be installed).
+add_executable(liggghts_agreement_tests liggghts/test_liggghts_agreement.cpp)
+target_link_libraries(liggghts_agreement_tests PRIVATE dilatant_scenarios GTest::gtest_main dilatant_warnings)
+target_compile_definitions(liggghts_agreement_tests PRIVATE DILATANT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(liggghts_agreement_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(io)
+add_subdirectory(analysis)

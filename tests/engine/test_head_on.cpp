@@ -93,7 +93,9 @@ Outcome run_head_on(const HeadOn& h) {
       break;
   }
   sim.setup();
-  if (h.partner != Partner::plane_wall) EXPECT_EQ(sim.pair_contacts().size(), 1u);
+  if (h.partner != Partner::plane_wall) {
+    EXPECT_EQ(sim.pair_contacts().size(), 1u);
+  }
   auto touching = [&] {
     if (h.partner == Partner::plane_wall) return !sim.wall_contact_records().empty();
     return !sim.pair_contact_records().empty();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/binary_stream.hpp"
 #include "dilatant/engine/cell_grid.hpp"
 #include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/particle_store.hpp"
@@ -23,16 +24,25 @@ class NeighborList {
   /// Builds the list for the particles as binned in `grid` (pair if |x_ij| <= r_i + r_j + skin).
   void build(const ParticleStore& p, const Domain& domain, const CellGrid& grid, double skin, Scheduler& s);
 
+  /// Checkpointing: the list, its build positions and its build count, exactly.
+  void save(BinaryWriter& w) const;
+  void load(BinaryReader& r);
+
   /// True when some particle has moved more than skin/2 since the last build.
   bool needs_rebuild(const ParticleStore& p, Scheduler& s) const;
 
   std::size_t pair_count() const { return i.size(); }
   std::size_t builds() const { return builds_; }
 
-  AlignedVector<int64_t> i, j;
-  std::vector<int64_t> row_start;    // pairs of particle n as i: [row_start[n], row_start[n+1])
-  std::vector<int64_t> column_start; // pairs of particle n as j: column_pairs[column_start[n] ...]
-  std::vector<int64_t> column_pairs;
+  /// Pair slots per force task, about; tasks are whole rows (see task_start).
+  static constexpr std::size_t task_slots = 2048;
+
+  AlignedVector<int32_t> i, j;       // slot k pairs particles i[k] < j[k]
+  std::vector<int64_t> row_start;    // slots of particle n as i: [row_start[n], row_start[n+1])
+  std::vector<int64_t> column_start; // slots of particle n as j: column_slots[column_start[n] ...]
+  std::vector<int32_t> column_slots;
+  std::vector<std::size_t> task_start;  // particle ranges [task_start[t], task_start[t+1]) of
+                                        // about task_slots slots each; fixed by the list alone
 
  private:
   double skin_ = 0;

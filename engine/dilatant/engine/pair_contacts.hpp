@@ -1,6 +1,9 @@
 #pragma once
-// Per-pair contact state (law constants, tangential history) and results for the
-// current neighbour list, and the ordered per-particle sum of those results.
+// Per-slot contact state of the neighbour list (law constants, tangential history,
+// whether the pair touches) and the pair forces summed onto particles in a fixed
+// order: a particle's contacts as i in slot order, then its contacts as j in slot
+// order. That order depends on the list alone, so forces are the same bytes for
+// any thread count.
 #include <cstdint>
 #include <vector>
 
@@ -30,9 +33,6 @@ struct PairForceSettings {
 
 class PairContacts {
  public:
-  /// Pairs per kernel task: fixed, and a multiple of every SIMD width.
-  static constexpr std::size_t chunk = 2048;
-
   /// The histories of pairs that touched at the last force evaluation (by id).
   std::vector<CarriedHistory> touching_histories(const NeighborList& nl, const ParticleStore& p) const;
 
@@ -42,25 +42,43 @@ class PairContacts {
              int material_count, const PairForceSettings& s, const std::vector<CarriedHistory>& carried,
              const std::vector<int64_t>& index_of_id, Scheduler& sched);
 
-  /// Evaluates every pair (results per pair only).
-  void compute(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
-               const PairForceSettings& s, bool update_history, Scheduler& sched);
+  /// Evaluates every touching pair and writes each particle's sum over its
+  /// contacts as i into p.f and p.t (overwriting them).
+  void compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box, const PairForceSettings& s,
+               bool update_history, Scheduler& sched);
 
-  /// Force and torque on particle n from all its pairs, summed in a fixed order.
-  void sum_on_particle(const NeighborList& nl, std::size_t n, Vec3d& force, Vec3d& torque) const;
+  /// Checkpointing: all per-slot state, exactly.
+  void save(BinaryWriter& w) const;
+  void load(BinaryReader& r);
 
-  std::size_t size() const { return shear_x.size(); }
-  bool touching(std::size_t k) const { return touch[k] != 0.0; }
-  Vec3d force(std::size_t k) const { return {fx[k], fy[k], fz[k]}; }
-  Vec3d shear(std::size_t k) const { return {shear_x[k], shear_y[k], shear_z[k]}; }
+  /// Adds to force/torque the contributions of particle n's contacts as j.
+  void add_as_j(const NeighborList& nl, std::size_t n, Vec3d& force, Vec3d& torque) const;
 
-  AlignedVector<double> constants[max_pair_constants];
-  AlignedVector<double> friction;
-  AlignedVector<double> shear_x, shear_y, shear_z, touch;
-  AlignedVector<double> fx, fy, fz, tix, tiy, tiz, tjx, tjy, tjz;
+  std::size_t size() const { return flag_.size(); }
+  bool touching(std::size_t k) const { return flag_[k] != 0; }
+  /// Force on i of a touching slot (N).
+  Vec3d force(std::size_t k) const {
+    const JSide& c = j_side_[static_cast<std::size_t>(contact_of_slot_[k])];
+    return {-c.force[0], -c.force[1], -c.force[2]};
+  }
+  Vec3d shear(std::size_t k) const { return {shear_x_[k], shear_y_[k], shear_z_[k]}; }
 
  private:
-  PairListView view(const NeighborList& nl);
+  // Per slot: state that persists between steps.
+  AlignedVector<double> constants_[max_pair_constants];
+  AlignedVector<double> friction_;
+  AlignedVector<double> shear_x_, shear_y_, shear_z_;
+  AlignedVector<uint8_t> flag_;
+  // What particle j receives from a touching contact, stored together (one cache
+  // line) at the contact's place in the scratch layout; contact_of_slot_ finds it.
+  struct JSide {
+    double force[3], torque[3];
+  };
+  AlignedVector<JSide> j_side_;
+  AlignedVector<int32_t> contact_of_slot_;  // valid while the slot's flag is set
+  // Scratch, laid out by slot range so each force task has its own part.
+  AlignedVector<int32_t> touching_slot_, touching_i_, touching_j_, separated_;
+  AlignedVector<double> res_[9];
 };
 
 }  // namespace dilatant

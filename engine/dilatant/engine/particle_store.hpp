@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/binary_stream.hpp"
 #include "dilatant/kernels/vec3.hpp"
 
 namespace dilatant {
@@ -24,17 +25,22 @@ struct ParticleInit {
   double radius = 0;
   int material = 0;
   Group group = Group::free;
+  double mass = 0;  // kg; 0: from the radius and the material density
 };
 
 class ParticleStore {
  public:
   std::size_t size() const { return id.size(); }
 
-  /// Appends a particle; mass and inertia come from its radius and `density`.
+  /// Appends a particle; unless given, its mass comes from its radius and `density`.
   void add(const ParticleInit& p, double density);
 
   /// Reorders every field: new index n holds old particle order[n].
   void permute(const std::vector<std::size_t>& order);
+
+  /// Checkpointing: every field in the current order, exactly.
+  void save(BinaryWriter& w) const;
+  void load(BinaryReader& r);
 
   Vec3d position(std::size_t n) const { return {x[n], y[n], z[n]}; }
   Vec3d velocity(std::size_t n) const { return {vx[n], vy[n], vz[n]}; }
@@ -49,12 +55,15 @@ class ParticleStore {
   AlignedVector<double> wx, wy, wz;
   AlignedVector<double> fx, fy, fz;
   AlignedVector<double> tx, ty, tz;
-  AlignedVector<double> radius, mass, inv_mass, inv_inertia;
+  AlignedVector<double> radius, mass;
+  AlignedVector<double> inertia;  // 0.4 m r^2, solid sphere. The integrator divides by m
+                                  // and r^2 m as fix nve/sphere does, so no inverses are kept.
   AlignedVector<int32_t> material;
   AlignedVector<Group> group;
 
  private:
   template <class F> void for_each_field(F&& f);
+  template <class F> void for_each_field(F&& f) const;
 };
 
 }  // namespace dilatant

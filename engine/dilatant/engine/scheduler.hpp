@@ -5,8 +5,10 @@
 // same bytes for any number of threads.
 #include <algorithm>
 #include <cstddef>
+#include <memory>
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
@@ -15,7 +17,14 @@ namespace dilatant {
 
 class Scheduler {
  public:
-  explicit Scheduler(int threads) : threads_(std::max(1, threads)), arena_(threads_) {}
+  explicit Scheduler(int threads) : threads_(std::max(1, threads)) {
+    // TBB caps its workers at the core count; lift the cap so that asking for more
+    // threads than cores really runs them (the determinism tests do).
+    if (threads_ > tbb::this_task_arena::max_concurrency())
+      more_workers_ = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                            static_cast<std::size_t>(threads_));
+    arena_.initialize(threads_);
+  }
 
   int threads() const { return threads_; }
 
@@ -41,7 +50,8 @@ class Scheduler {
 
  private:
   int threads_;
-  tbb::task_arena arena_;
+  std::unique_ptr<tbb::global_control> more_workers_;
+  tbb::task_arena arena_;  // initialised in the constructor, after the cap is lifted
 };
 
 }  // namespace dilatant

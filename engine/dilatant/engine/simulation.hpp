@@ -61,6 +61,15 @@ class Simulation {
   void run(int64_t steps);
   /// Computes the initial forces if not yet done; called by run().
   void setup();
+  /// Writes everything an exact continuation needs (particles in their current
+  /// order, neighbour list, contact histories, walls, step and time) to `path`,
+  /// atomically: a temporary file renamed over the old one.
+  void save_checkpoint(const std::string& path) const;
+  /// Restores a checkpoint into a Simulation constructed with the same domain,
+  /// materials, settings and walls, and no particles. Running on from it gives the
+  /// same bytes as a run that never stopped.
+  void load_checkpoint(const std::string& path);
+
   /// Forces a neighbour rebuild (and a reorder when `reorder`) at the current state.
   void rebuild(bool reorder);
 

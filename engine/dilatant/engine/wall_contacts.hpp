@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/binary_stream.hpp"
 #include "dilatant/engine/pair_contacts.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/wall.hpp"
@@ -18,6 +19,10 @@ class WallContacts {
   void resize(std::size_t walls, std::size_t particles);
   /// Follows a reordering of the particle store (new index n holds old order[n]).
   void permute(const std::vector<std::size_t>& order);
+
+  /// Checkpointing: every wall's per-particle state, exactly.
+  void save(BinaryWriter& w) const;
+  void load(BinaryReader& r);
 
   /// Adds the forces of all walls on free particle n to force/torque, wall by wall.
   void apply(const std::vector<Wall>& walls, const std::vector<MaterialPair>& materials, int material_count,

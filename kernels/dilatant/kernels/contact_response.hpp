@@ -31,12 +31,12 @@ struct ContactForces {
 /// SIMD kernel's zeros (e.g. the shear of a frictionless sliding contact) would
 /// differ in sign from the scalar reference's.
 template <class T>
-inline T negated(const T& x) {
+DILATANT_KERNEL T negated(const T& x) {
   return T(-1.0) * x;
 }
 
 template <class T>
-inline Vec3<T> select(const decltype(T() > T())& m, const Vec3<T>& a, const Vec3<T>& b) {
+DILATANT_KERNEL Vec3<T> select(const decltype(T() > T())& m, const Vec3<T>& a, const Vec3<T>& b) {
   return {simd::select(m, a.x, b.x), simd::select(m, a.y, b.y), simd::select(m, a.z, b.z)};
 }
 
@@ -44,7 +44,7 @@ inline Vec3<T> select(const decltype(T() > T())& m, const Vec3<T>& a, const Vec3
 /// place when `update_history` is set (it is not on the set-up force evaluation of
 /// a new run). `c` are the normal model's pair constants.
 template <class Model, class T>
-inline ContactForces<T> contact_response(const ContactSettings& s, const T* c, const T& mu,
+DILATANT_KERNEL ContactForces<T> contact_response(const ContactSettings& s, const T* c, const T& mu,
                                          const ContactKinematics<T>& k, Vec3<T>& shear,
                                          double dt, bool update_history) {
   const T zero(0.0);

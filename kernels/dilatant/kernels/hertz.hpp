@@ -24,7 +24,7 @@ struct Hertz {
   }
 
   template <class T>
-  static NormalResponse<T> normal(const ContactSettings& s, const T* c, const T& deltan, const T& vn) {
+  DILATANT_KERNEL static NormalResponse<T> normal(const ContactSettings& s, const T* c, const T& deltan, const T& vn) {
     const T& reff = c[0];
     const T& meff = c[1];
     const T& yeff = c[2];

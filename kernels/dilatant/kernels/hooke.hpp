@@ -6,6 +6,7 @@
 #include "dilatant/kernels/contact_settings.hpp"
 #include "dilatant/kernels/material.hpp"
 #include "dilatant/kernels/normal_response.hpp"
+#include "dilatant/kernels/simd.hpp"
 
 namespace dilatant {
 
@@ -26,7 +27,7 @@ struct Hooke {
   }
 
   template <class T>
-  static NormalResponse<T> normal(const ContactSettings& s, const T* c, const T& deltan, const T& vn) {
+  DILATANT_KERNEL static NormalResponse<T> normal(const ContactSettings& s, const T* c, const T& deltan, const T& vn) {
     const T& kn = c[0];
     const T& gamma_n = c[1];
     const T zero(0.0);

@@ -1,10 +1,14 @@
 #pragma once
-// The loop over a contiguous range of the neighbour pair list: gathers both
-// particles, builds the contact geometry (minimum image on periodic axes) and
-// evaluates the contact law. Writes per-pair results only, never per-particle ones,
-// so ranges can run concurrently and the per-particle sum stays in a fixed order.
+// The loops over the neighbour pair list, in two passes:
+//   find_touching:        every slot of the list: do the two spheres overlap? The
+//                         overlapping slots are compacted, in list order.
+//   touching_pair_forces: the contact law on the compacted slots only (in dense
+//                         flow about a third of the list), results stored densely.
+// Both write per-slot or per-contact results only, never per-particle ones, so
+// ranges can run concurrently and the per-particle sums stay in a fixed order.
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "dilatant/kernels/contact_response.hpp"
 #include "dilatant/kernels/simd.hpp"
@@ -13,7 +17,7 @@ namespace dilatant {
 
 inline constexpr int max_pair_constants = 5;
 
-/// Read-only particle fields the pair loop needs (structure of arrays).
+/// Read-only particle fields the pair loops need (structure of arrays).
 struct PairParticleView {
   const double *x, *y, *z;
   const double *vx, *vy, *vz;
@@ -28,93 +32,164 @@ struct MinimumImage {
   double inverse[3];
 };
 
-/// The pair list and its per-pair state and results.
-struct PairListView {
-  const int64_t* i;
-  const int64_t* j;
+/// Per-slot state of the pair list: law constants and tangential history.
+struct PairStateView {
   const double* constants[max_pair_constants];
   const double* friction;
   double *shear_x, *shear_y, *shear_z;
-  double* touching;  // 1 while the pair overlaps, else 0
-  double *fx, *fy, *fz;
-  double *tix, *tiy, *tiz;
-  double *tjx, *tjy, *tjz;
 };
 
-template <class Model, class T>
-inline void pair_forces_lanes(const ContactSettings& s, const PairParticleView& p, const MinimumImage& box,
-                              const PairListView& l, std::size_t k, double dt, bool update_history) {
+/// The compacted overlapping slots: slot index and its two particles.
+struct TouchingList {
+  int32_t* slot;
+  int32_t* i;
+  int32_t* j;
+};
+
+/// Contact results, one entry per compacted contact.
+struct ContactResults {
+  double *fx, *fy, *fz;     // on i
+  double *tix, *tiy, *tiz;  // torque on i
+  double *tjx, *tjy, *tjz;  // torque on j
+};
+
+template <class T>
+struct PairGeometry {
+  Vec3<T> d;  // x_i - x_j, minimum image
+  T ri, rj, rsq;
+};
+
+template <class T>
+DILATANT_KERNEL PairGeometry<T> pair_geometry(const PairParticleView& p, const MinimumImage& box, const int32_t* i,
+                                     const int32_t* j) {
   using L = simd::Lanes<T>;
-  const auto i = L::load_index(l.i + k);
-  const auto j = L::load_index(l.j + k);
-  const T zero(0.0);
-  const T half(0.5);
-
-  Vec3<T> d{L::gather(p.x, i) - L::gather(p.x, j), L::gather(p.y, i) - L::gather(p.y, j),
-            L::gather(p.z, i) - L::gather(p.z, j)};
-  d.x = d.x - T(box.length[0]) * simd::nearest(d.x * T(box.inverse[0]));
-  d.y = d.y - T(box.length[1]) * simd::nearest(d.y * T(box.inverse[1]));
-  d.z = d.z - T(box.length[2]) * simd::nearest(d.z * T(box.inverse[2]));
-  const T ri = L::gather(p.radius, i);
-  const T rj = L::gather(p.radius, j);
-  const T rsum = ri + rj;
-  const T rsq = dot(d, d);
-  const auto touching = rsq < rsum * rsum;
-
-  Vec3<T> shear{L::load(l.shear_x + k), L::load(l.shear_y + k), L::load(l.shear_z + k)};
-  const Vec3<T> shear_old = shear;
-  ContactForces<T> f{{zero, zero, zero}, {zero, zero, zero}, {zero, zero, zero}};
-  if (simd::any(touching)) {
-    const T r = simd::sqrt(rsq);
-    const T rinv = T(1.0) / r;
-    ContactKinematics<T> kin;
-    kin.en = rinv * d;
-    kin.deltan = rsum - r;
-    kin.vr = {L::gather(p.vx, i) - L::gather(p.vx, j), L::gather(p.vy, i) - L::gather(p.vy, j),
-              L::gather(p.vz, i) - L::gather(p.vz, j)};
-    kin.wi = {L::gather(p.wx, i), L::gather(p.wy, i), L::gather(p.wz, i)};
-    kin.wj = {L::gather(p.wx, j), L::gather(p.wy, j), L::gather(p.wz, j)};
-    kin.cri = ri - half * kin.deltan;
-    kin.crj = rj - half * kin.deltan;
-    T c[max_pair_constants];
-    for (int n = 0; n < Model::constant_count; ++n) c[n] = L::load(l.constants[n] + k);
-    const T mu = L::load(l.friction + k);
-    f = contact_response<Model, T>(s, c, mu, kin, shear, dt, update_history);
-    const ContactForces<T> none{{zero, zero, zero}, {zero, zero, zero}, {zero, zero, zero}};
-    f.force = select<T>(touching, f.force, none.force);
-    f.torque_i = select<T>(touching, f.torque_i, none.torque_i);
-    f.torque_j = select<T>(touching, f.torque_j, none.torque_j);
-  }
-  const Vec3<T> separated = s.history == HistoryMode::keep_until_rebuild ? shear_old : Vec3<T>{zero, zero, zero};
-  shear = select<T>(touching, shear, separated);
-
-  L::store(l.shear_x + k, shear.x);
-  L::store(l.shear_y + k, shear.y);
-  L::store(l.shear_z + k, shear.z);
-  L::store(l.touching + k, simd::select(touching, T(1.0), zero));
-  L::store(l.fx + k, f.force.x);
-  L::store(l.fy + k, f.force.y);
-  L::store(l.fz + k, f.force.z);
-  L::store(l.tix + k, f.torque_i.x);
-  L::store(l.tiy + k, f.torque_i.y);
-  L::store(l.tiz + k, f.torque_i.z);
-  L::store(l.tjx + k, f.torque_j.x);
-  L::store(l.tjy + k, f.torque_j.y);
-  L::store(l.tjz + k, f.torque_j.z);
+  PairGeometry<T> g;
+  g.d = {L::gather(p.x, i) - L::gather(p.x, j), L::gather(p.y, i) - L::gather(p.y, j),
+         L::gather(p.z, i) - L::gather(p.z, j)};
+  g.d.x = g.d.x - T(box.length[0]) * simd::nearest(g.d.x * T(box.inverse[0]));
+  g.d.y = g.d.y - T(box.length[1]) * simd::nearest(g.d.y * T(box.inverse[1]));
+  g.d.z = g.d.z - T(box.length[2]) * simd::nearest(g.d.z * T(box.inverse[2]));
+  g.ri = L::gather(p.radius, i);
+  g.rj = L::gather(p.radius, j);
+  g.rsq = dot(g.d, g.d);
+  return g;
 }
 
-/// Pairs [begin, end): full SIMD batches, then the remainder with the scalar
-/// reference (the two agree bit for bit, which the tests check).
-template <class Model, bool UseSimd>
-inline void pair_forces(const ContactSettings& s, const PairParticleView& p, const MinimumImage& box,
-                        const PairListView& l, std::size_t begin, std::size_t end, double dt,
-                        bool update_history) {
+namespace detail {
+// Byte l of the result is bit l of b: eight 0/1 flags from a mask, without branches.
+struct ByteTable {
+  uint64_t bytes[256];
+  constexpr ByteTable() : bytes() {
+    for (unsigned b = 0; b < 256; ++b)
+      for (unsigned l = 0; l < 8; ++l) bytes[b] |= static_cast<uint64_t>((b >> l) & 1u) << (8 * l);
+  }
+};
+inline constexpr ByteTable byte_table{};
+
+// Bit l of the result is byte l of the eight 0/1 flags at p.
+inline unsigned flag_bits(const uint8_t* p) {
+  uint64_t w;
+  std::memcpy(&w, p, 8);
+  return static_cast<unsigned>((w * 0x0102040810204080ULL) >> 56);
+}
+
+// Overlap of slot k's pair, one bit per lane.
+template <class T>
+DILATANT_KERNEL unsigned overlap_bits(const PairParticleView& p, const MinimumImage& box, const int32_t* li,
+                             const int32_t* lj, std::size_t k) {
+  const PairGeometry<T> g = pair_geometry<T>(p, box, li + k, lj + k);
+  const T rsum = g.ri + g.rj;
+  return simd::Lanes<T>::bits(g.rsq < rsum * rsum);
+}
+}  // namespace detail
+
+/// Slots [begin, end) of the list (i, j): sets flag[k] to whether the spheres overlap,
+/// appends the overlapping slots to `out` in slot order and returns their number.
+/// Slots whose flag was set and no longer is are appended to `separated`.
+template <bool UseSimd>
+inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& box, const int32_t* li,
+                                 const int32_t* lj, std::size_t begin, std::size_t end, uint8_t* flag,
+                                 TouchingList out, int32_t* separated, std::size_t& separated_count) {
+  std::size_t n = 0;
   std::size_t k = begin;
   if constexpr (UseSimd) {
-    for (; k + simd::width <= end; k += simd::width)
-      pair_forces_lanes<Model, simd::Batch>(s, p, box, l, k, dt, update_history);
+    static_assert(8 % simd::width == 0, "groups of eight slots are whole batches");
+    for (; k + 8 <= end; k += 8) {
+      unsigned now = 0;
+      for (std::size_t b = 0; b < 8; b += simd::width)
+        now |= detail::overlap_bits<simd::Batch>(p, box, li, lj, k + b) << b;
+      for (unsigned gone = detail::flag_bits(flag + k) & ~now; gone; gone &= gone - 1)
+        separated[separated_count++] = static_cast<int32_t>(k) + __builtin_ctz(gone);
+      std::memcpy(flag + k, &detail::byte_table.bytes[now], 8);
+      for (; now; now &= now - 1) {
+        const std::size_t s = k + static_cast<std::size_t>(__builtin_ctz(now));
+        out.slot[n] = static_cast<int32_t>(s), out.i[n] = li[s], out.j[n] = lj[s];
+        ++n;
+      }
+    }
   }
-  for (; k < end; ++k) pair_forces_lanes<Model, double>(s, p, box, l, k, dt, update_history);
+  for (; k < end; ++k) {
+    const bool now = detail::overlap_bits<double>(p, box, li, lj, k) != 0;
+    if (!now && flag[k]) separated[separated_count++] = static_cast<int32_t>(k);
+    flag[k] = now;
+    if (now) {
+      out.slot[n] = static_cast<int32_t>(k), out.i[n] = li[k], out.j[n] = lj[k];
+      ++n;
+    }
+  }
+  return n;
+}
+
+template <class Law, class T>
+DILATANT_KERNEL void contact_lanes(const ContactSettings& s, const PairParticleView& p, const MinimumImage& box,
+                          const PairStateView& st, const TouchingList& t, std::size_t c, const ContactResults& out,
+                          double dt, bool update_history) {
+  using L = simd::Lanes<T>;
+  const int32_t* i = t.i + c;
+  const int32_t* j = t.j + c;
+  const int32_t* slot = t.slot + c;
+  const PairGeometry<T> g = pair_geometry<T>(p, box, i, j);
+  const T r = simd::sqrt(g.rsq);
+  const T rinv = T(1.0) / r;
+  const T half(0.5);
+  ContactKinematics<T> kin;
+  kin.en = rinv * g.d;
+  kin.deltan = (g.ri + g.rj) - r;
+  kin.vr = {L::gather(p.vx, i) - L::gather(p.vx, j), L::gather(p.vy, i) - L::gather(p.vy, j),
+            L::gather(p.vz, i) - L::gather(p.vz, j)};
+  kin.wi = {L::gather(p.wx, i), L::gather(p.wy, i), L::gather(p.wz, i)};
+  kin.wj = {L::gather(p.wx, j), L::gather(p.wy, j), L::gather(p.wz, j)};
+  kin.cri = g.ri - half * kin.deltan;
+  kin.crj = g.rj - half * kin.deltan;
+  T cst[max_pair_constants];
+  for (int q = 0; q < Law::constant_count; ++q) cst[q] = L::gather(st.constants[q], slot);
+  const T mu = L::gather(st.friction, slot);
+  Vec3<T> shear{L::gather(st.shear_x, slot), L::gather(st.shear_y, slot), L::gather(st.shear_z, slot)};
+
+  const ContactForces<T> f = contact_response<Law, T>(s, cst, mu, kin, shear, dt, update_history);
+
+  if (update_history) {
+    L::scatter(st.shear_x, slot, shear.x);
+    L::scatter(st.shear_y, slot, shear.y);
+    L::scatter(st.shear_z, slot, shear.z);
+  }
+  L::store(out.fx + c, f.force.x), L::store(out.fy + c, f.force.y), L::store(out.fz + c, f.force.z);
+  L::store(out.tix + c, f.torque_i.x), L::store(out.tiy + c, f.torque_i.y), L::store(out.tiz + c, f.torque_i.z);
+  L::store(out.tjx + c, f.torque_j.x), L::store(out.tjy + c, f.torque_j.y), L::store(out.tjz + c, f.torque_j.z);
+}
+
+/// The contact law on touching contacts [0, count): full SIMD batches, then the
+/// remainder with the scalar reference (the two agree bit for bit; tests check it).
+template <class Law, bool UseSimd>
+inline void touching_pair_forces(const ContactSettings& s, const PairParticleView& p, const MinimumImage& box,
+                                 const PairStateView& st, const TouchingList& t, std::size_t count,
+                                 const ContactResults& out, double dt, bool update_history) {
+  std::size_t c = 0;
+  if constexpr (UseSimd) {
+    for (; c + simd::width <= count; c += simd::width)
+      contact_lanes<Law, simd::Batch>(s, p, box, st, t, c, out, dt, update_history);
+  }
+  for (; c < count; ++c) contact_lanes<Law, double>(s, p, box, st, t, c, out, dt, update_history);
 }
 
 }  // namespace dilatant

@@ -7,10 +7,13 @@
 
 #include <xsimd/xsimd.hpp>
 
+// Kernel helpers must inline into their loop: GCC otherwise calls them with every
+// batch passed through memory, which costs more than the arithmetic.
+#define DILATANT_KERNEL inline __attribute__((always_inline))
+
 namespace dilatant::simd {
 
 using Batch = xsimd::batch<double>;
-using IndexBatch = xsimd::batch<int64_t>;
 using Mask = Batch::batch_bool_type;
 inline constexpr std::size_t width = Batch::size;
 
@@ -20,9 +23,6 @@ inline double abs(double x) { return std::fabs(x); }
 inline double nearest(double x) { return std::nearbyint(x); }
 inline double max(double a, double b) { return a > b ? a : b; }
 inline double select(bool m, double a, double b) { return m ? a : b; }
-inline double load(const double* p) { return *p; }
-inline void store(double* p, double v) { *p = v; }
-inline double gather(const double* base, int64_t index) { return base[index]; }
 inline bool any(bool m) { return m; }
 
 // ---- SIMD batches -----------------------------------------------------------
@@ -33,24 +33,55 @@ inline Batch max(const Batch& a, const Batch& b) { return xsimd::select(a > b, a
 inline Batch select(const Mask& m, const Batch& a, const Batch& b) { return xsimd::select(m, a, b); }
 inline bool any(const Mask& m) { return xsimd::any(m); }
 
+/// Lane access for kernels: loads, stores and index gathers/scatters, with int32
+/// particle and slot indices (half the bytes of int64 in the pair list).
 template <class T> struct Lanes;
 template <> struct Lanes<double> {
   static constexpr std::size_t count = 1;
-  using Index = int64_t;
   static double load(const double* p) { return *p; }
   static void store(double* p, double v) { *p = v; }
-  static Index load_index(const int64_t* p) { return *p; }
-  static double gather(const double* base, Index i) { return base[i]; }
   static double broadcast(double v) { return v; }
+  static double gather(const double* base, const int32_t* index) { return base[*index]; }
+  static void scatter(double* base, const int32_t* index, double v) { base[*index] = v; }
+  static unsigned bits(bool m) { return m ? 1u : 0u; }
 };
 template <> struct Lanes<Batch> {
   static constexpr std::size_t count = width;
-  using Index = IndexBatch;
   static Batch load(const double* p) { return Batch::load_unaligned(p); }
   static void store(double* p, const Batch& v) { v.store_unaligned(p); }
-  static Index load_index(const int64_t* p) { return IndexBatch::load_unaligned(p); }
-  static Batch gather(const double* base, const Index& i) { return Batch::gather(base, i); }
   static Batch broadcast(double v) { return Batch(v); }
+  // xsimd 8.1's Batch::gather never reaches its own AVX2/AVX-512 overloads for
+  // doubles (it falls back to lane-by-lane inserts), so the instructions are called here.
+  static Batch gather(const double* base, const int32_t* index) {
+#if defined(__AVX512F__)
+    return _mm512_i32gather_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), base, 8);
+#elif defined(__AVX2__)
+    return _mm256_i32gather_pd(base, _mm_loadu_si128(reinterpret_cast<const __m128i*>(index)), 8);
+#else
+    alignas(64) double v[width];
+    for (std::size_t l = 0; l < width; ++l) v[l] = base[index[l]];
+    return Batch::load_aligned(v);
+#endif
+  }
+  static void scatter(double* base, const int32_t* index, const Batch& v) {
+#if defined(__AVX512F__)
+    _mm512_i32scatter_pd(base, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), v, 8);
+#else
+    alignas(64) double tmp[width];
+    v.store_aligned(tmp);
+    for (std::size_t l = 0; l < width; ++l) base[index[l]] = tmp[l];
+#endif
+  }
+  /// Lane l of the mask as bit l.
+  static unsigned bits(const Mask& m) {
+#if defined(__AVX512F__)
+    return static_cast<unsigned>(static_cast<__mmask8>(m));
+#elif defined(__AVX__)
+    return static_cast<unsigned>(_mm256_movemask_pd(m));
+#else
+    return static_cast<unsigned>(_mm_movemask_pd(m));
+#endif
+  }
 };
 
 /// Name of the instruction set the kernels were compiled for (recorded in outputs).

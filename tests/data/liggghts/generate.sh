@@ -52,3 +52,13 @@ reference() {   # $1 = settle dump, $2 = destination folder, $3 = keep step0.dum
 
 reference initial.dump "$HERE" yes                # case "agreement"
 reference initial_static.dump "$HERE/onset" no    # case "onset" (kept small: no step0.dump)
+
+# Case onset, the state at step 380 (before its one neighbour rebuild, at step 384):
+# the same run with one extra dump, which only traces (see the cmp above).
+$PY "$HERE/dump2data.py" initial_static.dump "$W/onset.data"
+sed 's|^run  *500|dump s380 all custom 380 ${out}/s.*.dump id radius x y z vx vy vz fx fy fz\ndump_modify s380 sort id format "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"\nrun 500|' \
+    "$HERE/reference.in" > step380.in
+mkdir -p "$W/s380"
+$LIGGGHTS -in step380.in -var data "$W/onset.data" -var out "$W/s380" -log none > /dev/null
+cmp "$W/s380/ref.500.dump" "$HERE/onset/final.dump"
+cp "$W/s380/s.380.dump" "$HERE/onset/step380.dump"
