@@ -8,6 +8,8 @@ namespace dilatant {
 void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell) {
   const std::size_t n = p.size();
   std::array<double, 3> lo{}, width{};
+  const std::array<int, 3> old_dims = dims_;
+  const std::array<bool, 3> old_periodic = periodic_;
   for (int a = 0; a < 3; ++a) {
     const double l = domain.length(a);
     dims_[a] = std::max(1, static_cast<int>(std::floor(l / min_cell)));
@@ -15,6 +17,7 @@ void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell
     lo[a] = domain.lo_of(a);
     periodic_[a] = domain.periodic[a];
   }
+  if (dims_ != old_dims || periodic_ != old_periodic) tabulate_neighbours();
   const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
   particle_cell_.resize(n);
   const double* coord[3] = {p.x.data(), p.y.data(), p.z.data()};
@@ -34,6 +37,18 @@ void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell
   sorted_.resize(n);
   std::vector<std::size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) sorted_[fill[particle_cell_[i]]++] = static_cast<int64_t>(i);
+}
+
+void CellGrid::tabulate_neighbours() {
+  const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
+  neighbours_.assign(27 * cells, 0);
+  neighbour_count_.assign(cells, 0);
+  std::array<std::size_t, 27> list{};
+  for (std::size_t c = 0; c < cells; ++c) {
+    const int n = neighbour_cells(c, list);
+    neighbour_count_[c] = static_cast<uint8_t>(n);
+    for (int k = 0; k < n; ++k) neighbours_[27 * c + static_cast<std::size_t>(k)] = static_cast<int32_t>(list[static_cast<std::size_t>(k)]);
+  }
 }
 
 int CellGrid::neighbour_cells(std::size_t c, std::array<std::size_t, 27>& out) const {

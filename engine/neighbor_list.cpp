@@ -15,13 +15,13 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
 
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
     std::vector<int32_t>& out = chunk_j[begin / chunk];
-    std::array<std::size_t, 27> cells{};
     for (std::size_t a = begin; a < end; ++a) {
-      const int nc = grid.neighbour_cells(grid.cell_of_particle(a), cells);
+      const std::size_t cell = grid.cell_of_particle(a);
       const std::size_t first = out.size();
       const bool a_free = p.is_free(a);
-      for (int c = 0; c < nc; ++c) {
-        for (const int64_t* b = grid.begin(cells[c]); b != grid.end(cells[c]); ++b) {
+      for (const int32_t* c = grid.neighbours_begin(cell); c != grid.neighbours_end(cell); ++c) {
+        const auto nc = static_cast<std::size_t>(*c);
+        for (const int64_t* b = grid.begin(nc); b != grid.end(nc); ++b) {
           const std::size_t bb = static_cast<std::size_t>(*b);
           if (bb <= a || (!a_free && !p.is_free(bb))) continue;
           double dx = p.x[a] - p.x[bb], dy = p.y[a] - p.y[bb], dz = p.z[a] - p.z[bb];
@@ -56,9 +56,13 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   for (std::size_t k = 0; k < pairs; ++k) ++column_start[static_cast<std::size_t>(j[k]) + 1];
   for (std::size_t a = 0; a < n; ++a) column_start[a + 1] += column_start[a];
   column_slots.resize(pairs);
+  column_of_slot.resize(pairs);
   std::vector<int64_t> fill(column_start.begin(), column_start.end() - 1);
-  for (std::size_t k = 0; k < pairs; ++k)
-    column_slots[static_cast<std::size_t>(fill[static_cast<std::size_t>(j[k])]++)] = static_cast<int32_t>(k);
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const auto m = static_cast<std::size_t>(fill[static_cast<std::size_t>(j[k])]++);
+    column_slots[m] = static_cast<int32_t>(k);
+    column_of_slot[k] = static_cast<int32_t>(m);
+  }
 
   task_start.assign(1, 0);
   for (std::size_t a = 0; a < n; ++a)
@@ -73,22 +77,16 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   ++builds_;
 }
 
-bool NeighborList::needs_rebuild(const ParticleStore& p, Scheduler& s) const {
-  const std::size_t n = p.size();
-  if (x0_.size() != n) return true;
+bool NeighborList::moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const {
+  if (x0_.size() != p.size()) return true;
   const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
-  constexpr std::size_t check_chunk = 4096;
-  std::vector<char> moved((n + check_chunk - 1) / check_chunk, 0);
-  s.for_chunks(n, check_chunk, [&](std::size_t begin, std::size_t end) {
-    char any = 0;
-    for (std::size_t a = begin; a < end; ++a) {
-      const double dx = p.x[a] - x0_[a], dy = p.y[a] - y0_[a], dz = p.z[a] - z0_[a];
-      // Written so that NaN also triggers a rebuild, where the health check reports it.
-      any |= static_cast<char>(!(dx * dx + dy * dy + dz * dz <= limit));
-    }
-    moved[begin / check_chunk] = any;
-  });
-  return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
+  bool moved = false;
+  for (std::size_t a = begin; a < end; ++a) {
+    const double dx = p.x[a] - x0_[a], dy = p.y[a] - y0_[a], dz = p.z[a] - z0_[a];
+    // Written so that NaN also triggers a rebuild, where the health check reports it.
+    moved |= !(dx * dx + dy * dy + dz * dz <= limit);
+  }
+  return moved;
 }
 
 }  // namespace dilatant
@@ -96,13 +94,13 @@ bool NeighborList::needs_rebuild(const ParticleStore& p, Scheduler& s) const {
 namespace dilatant {
 
 void NeighborList::save(BinaryWriter& w) const {
-  w.array(i), w.array(j), w.array(row_start), w.array(column_start), w.array(column_slots), w.array(task_start);
+  w.array(i), w.array(j), w.array(row_start), w.array(column_start), w.array(column_slots), w.array(column_of_slot), w.array(task_start);
   w.array(x0_), w.array(y0_), w.array(z0_);
   w.value(skin_), w.value(builds_);
 }
 
 void NeighborList::load(BinaryReader& r) {
-  r.array(i), r.array(j), r.array(row_start), r.array(column_start), r.array(column_slots), r.array(task_start);
+  r.array(i), r.array(j), r.array(row_start), r.array(column_start), r.array(column_slots), r.array(column_of_slot), r.array(task_start);
   r.array(x0_), r.array(y0_), r.array(z0_);
   r.value(skin_), r.value(builds_);
 }

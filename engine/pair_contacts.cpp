@@ -32,7 +32,6 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const s
   const std::size_t n = nl.pair_count();
   for (auto* v : {&friction_, &shear_x_, &shear_y_, &shear_z_}) v->assign(n, 0.0);
   j_side_.assign(n, JSide{});
-  contact_of_slot_.assign(n, 0);
   for (auto& v : res_) v.resize(n);
   for (auto* v : {&touching_slot_, &touching_i_, &touching_j_, &separated_}) v->resize(n);
   flag_.assign(n, 0);
@@ -103,11 +102,11 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
                                            separated_.data() + sa, separated)
                      : find_touching<false>(pv, box, nl.i.data(), nl.j.data(), sa, sb, flag_.data(), t,
                                             separated_.data() + sa, separated);
-      if (zero_separated && update_history)
-        for (std::size_t q = 0; q < separated; ++q) {
-          const auto k = static_cast<std::size_t>(separated_[sa + q]);
-          shear_x_[k] = shear_y_[k] = shear_z_[k] = 0;
-        }
+      for (std::size_t q = 0; q < separated; ++q) {
+        const auto k = static_cast<std::size_t>(separated_[sa + q]);
+        j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = JSide{};
+        if (zero_separated && update_history) shear_x_[k] = shear_y_[k] = shear_z_[k] = 0;
+      }
       const ContactResults r{res_[0].data() + sa, res_[1].data() + sa, res_[2].data() + sa,
                              res_[3].data() + sa, res_[4].data() + sa, res_[5].data() + sa,
                              res_[6].data() + sa, res_[7].data() + sa, res_[8].data() + sa};
@@ -123,33 +122,23 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
         const auto k = static_cast<std::size_t>(t.slot[c]);
         p.fx[i] += r.fx[c], p.fy[i] += r.fy[c], p.fz[i] += r.fz[c];
         p.tx[i] += r.tix[c], p.ty[i] += r.tiy[c], p.tz[i] += r.tiz[c];
-        j_side_[sa + c] = {{-r.fx[c], -r.fy[c], -r.fz[c]}, {r.tjx[c], r.tjy[c], r.tjz[c]}};
-        contact_of_slot_[k] = static_cast<int32_t>(sa + c);
+        j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {{-r.fx[c], -r.fy[c], -r.fz[c]},
+                                                                   {r.tjx[c], r.tjy[c], r.tjz[c]}};
       }
     });
   });
 }
 
-void PairContacts::add_as_j(const NeighborList& nl, std::size_t n, Vec3d& force, Vec3d& torque) const {
-  for (int64_t m = nl.column_start[n]; m < nl.column_start[n + 1]; ++m) {
-    const auto k = static_cast<std::size_t>(nl.column_slots[static_cast<std::size_t>(m)]);
-    if (!flag_[k]) continue;
-    const JSide& c = j_side_[static_cast<std::size_t>(contact_of_slot_[k])];
-    force.x += c.force[0], force.y += c.force[1], force.z += c.force[2];
-    torque.x += c.torque[0], torque.y += c.torque[1], torque.z += c.torque[2];
-  }
-}
-
 void PairContacts::save(BinaryWriter& w) const {
   for (const auto& c : constants_) w.array(c);
   w.array(friction_), w.array(shear_x_), w.array(shear_y_), w.array(shear_z_), w.array(flag_);
-  w.array(j_side_), w.array(contact_of_slot_);
+  w.array(j_side_);
 }
 
 void PairContacts::load(BinaryReader& r) {
   for (auto& c : constants_) r.array(c);
   r.array(friction_), r.array(shear_x_), r.array(shear_y_), r.array(shear_z_), r.array(flag_);
-  r.array(j_side_), r.array(contact_of_slot_);
+  r.array(j_side_);
   const std::size_t n = flag_.size();
   for (auto& v : res_) v.resize(n);
   for (auto* v : {&touching_slot_, &touching_i_, &touching_j_, &separated_}) v->resize(n);

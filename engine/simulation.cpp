@@ -13,6 +13,16 @@ namespace dilatant {
 namespace {
 constexpr std::size_t particle_chunk = 1024;
 
+// Half a velocity Verlet kick, with fix nve/sphere's arithmetic (dt/2/m, then
+// dt/2/0.4/(r^2 m)) so that trajectories follow LIGGGHTS to round-off.
+inline void kick(ParticleStore& p, std::size_t n, double dt) {
+  const double dtf = 0.5 * dt;
+  const double dtfm = dtf / p.mass[n];
+  p.vx[n] += dtfm * p.fx[n], p.vy[n] += dtfm * p.fy[n], p.vz[n] += dtfm * p.fz[n];
+  const double dtirotate = dtf / 0.4 / (p.radius[n] * p.radius[n] * p.mass[n]);
+  p.wx[n] += dtirotate * p.tx[n], p.wy[n] += dtirotate * p.ty[n], p.wz[n] += dtirotate * p.tz[n];
+}
+
 std::string vec_text(const Vec3d& v) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", v.x, v.y, v.z);
@@ -71,7 +81,7 @@ void Simulation::setup() {
   update_index_of_id();
   wall_contacts_.resize(walls_.size(), store_.size());
   rebuild(true);
-  compute_forces(false);
+  compute_forces(false, false);
   // The rebuild's health check cannot see overlaps yet (no contact has been
   // evaluated); check the initial state now that it has.
   check_health("set-up");
@@ -101,7 +111,7 @@ void Simulation::rebuild(bool reorder) {
                index_of_id_, scheduler_);
 }
 
-void Simulation::compute_forces(bool update_history) {
+void Simulation::compute_forces(bool update_history, bool final_kick) {
   pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, scheduler_);
   const Vec3d g = settings_.gravity;
   const int nmat = static_cast<int>(materials_.size());
@@ -117,55 +127,36 @@ void Simulation::compute_forces(bool update_history) {
       }
       store_.fx[n] = f.x, store_.fy[n] = f.y, store_.fz[n] = f.z;
       store_.tx[n] = t.x, store_.ty[n] = t.y, store_.tz[n] = t.z;
+      if (final_kick && store_.is_free(n)) kick(store_, n, settings_.timestep);
     }
   });
 }
 
-// fix nve/sphere, with its arithmetic (dt/2/m, then dt/2/0.4/(r^2 m)) so trajectories
-// follow LIGGGHTS to round-off.
-void Simulation::initial_integrate() {
-  const double dt = settings_.timestep, dtf = 0.5 * dt, dtfrotate = dtf / 0.4;
+bool Simulation::initial_integrate() {
+  const double dt = settings_.timestep;
   ParticleStore& p = store_;
+  std::vector<char> moved((p.size() + particle_chunk - 1) / particle_chunk, 0);
   scheduler_.for_chunks(p.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {
-      if (p.is_free(n)) {
-        const double dtfm = dtf / p.mass[n];
-        p.vx[n] += dtfm * p.fx[n], p.vy[n] += dtfm * p.fy[n], p.vz[n] += dtfm * p.fz[n];
-        const double dtirotate = dtfrotate / (p.radius[n] * p.radius[n] * p.mass[n]);
-        p.wx[n] += dtirotate * p.tx[n], p.wy[n] += dtirotate * p.ty[n], p.wz[n] += dtirotate * p.tz[n];
-      }
+      if (p.is_free(n)) kick(p, n, dt);
       p.x[n] += dt * p.vx[n], p.y[n] += dt * p.vy[n], p.z[n] += dt * p.vz[n];
     }
+    moved[begin / particle_chunk] = neighbors_.moved_beyond_half_skin(p, begin, end);
   });
   for (Wall& w : walls_)
     if (w.translates) w.origin = w.origin + dt * w.velocity;
-}
-
-void Simulation::final_integrate() {
-  const double dtf = 0.5 * settings_.timestep, dtfrotate = dtf / 0.4;
-  ParticleStore& p = store_;
-  scheduler_.for_chunks(p.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t n = begin; n < end; ++n) {
-      if (!p.is_free(n)) continue;
-      const double dtfm = dtf / p.mass[n];
-      p.vx[n] += dtfm * p.fx[n], p.vy[n] += dtfm * p.fy[n], p.vz[n] += dtfm * p.fz[n];
-      const double dtirotate = dtfrotate / (p.radius[n] * p.radius[n] * p.mass[n]);
-      p.wx[n] += dtirotate * p.tx[n], p.wy[n] += dtirotate * p.ty[n], p.wz[n] += dtirotate * p.tz[n];
-    }
-  });
+  return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
 }
 
 void Simulation::run(int64_t steps) {
   setup();
   for (int64_t s = 0; s < steps; ++s) {
-    initial_integrate();
-    if (neighbors_.needs_rebuild(store_, scheduler_)) {
+    if (initial_integrate()) {
       const bool reorder = settings_.reorder_every > 0 &&
                            neighbors_.builds() % static_cast<std::size_t>(settings_.reorder_every) == 0;
       rebuild(reorder);
     }
-    compute_forces(true);
-    final_integrate();
+    compute_forces(true, true);
     ++step_;
     time_ += settings_.timestep;
     if (settings_.health_check_every > 0 && step_ % settings_.health_check_every == 0) check_health("step");
@@ -207,7 +198,7 @@ std::vector<PairContactRecord> Simulation::pair_contact_records() const {
     if (!pairs_.touching(k)) continue;
     const auto a = static_cast<std::size_t>(neighbors_.i[k]);
     const auto b = static_cast<std::size_t>(neighbors_.j[k]);
-    out.push_back({store_.id[a], store_.id[b], pairs_.force(k),
+    out.push_back({store_.id[a], store_.id[b], pairs_.force(k, neighbors_),
                    domain_.minimum_image(store_.position(a), store_.position(b))});
   }
   return out;

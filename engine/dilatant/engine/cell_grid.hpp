@@ -21,13 +21,19 @@ class CellGrid {
   /// Particles of cell c, in increasing index order.
   const int64_t* begin(std::size_t c) const { return sorted_.data() + cell_start_[c]; }
   const int64_t* end(std::size_t c) const { return sorted_.data() + cell_start_[c + 1]; }
-  /// The distinct cells adjacent to c (itself included), at most 27.
-  int neighbour_cells(std::size_t c, std::array<std::size_t, 27>& out) const;
+  /// The distinct cells adjacent to c (itself included, at most 27), ascending.
+  const int32_t* neighbours_begin(std::size_t c) const { return neighbours_.data() + 27 * c; }
+  const int32_t* neighbours_end(std::size_t c) const { return neighbours_.data() + 27 * c + neighbour_count_[c]; }
   /// Particle indices ordered by cell: the order used to sort the store for locality.
   const std::vector<int64_t>& cell_order() const { return sorted_; }
 
  private:
-  std::array<int, 3> dims_{1, 1, 1};
+  int neighbour_cells(std::size_t c, std::array<std::size_t, 27>& out) const;
+  void tabulate_neighbours();
+
+  std::array<int, 3> dims_{0, 0, 0};
+  std::vector<int32_t> neighbours_;      // 27 slots per cell, neighbour_count_ used
+  std::vector<uint8_t> neighbour_count_;
   std::array<bool, 3> periodic_{false, false, false};
   std::vector<std::size_t> particle_cell_;
   std::vector<std::size_t> cell_start_;

@@ -28,8 +28,9 @@ class NeighborList {
   void save(BinaryWriter& w) const;
   void load(BinaryReader& r);
 
-  /// True when some particle has moved more than skin/2 since the last build.
-  bool needs_rebuild(const ParticleStore& p, Scheduler& s) const;
+  /// True when a particle in [begin, end) has moved more than skin/2 since the
+  /// last build (or the list was never built for these particles).
+  bool moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const;
 
   std::size_t pair_count() const { return i.size(); }
   std::size_t builds() const { return builds_; }
@@ -41,6 +42,7 @@ class NeighborList {
   std::vector<int64_t> row_start;    // slots of particle n as i: [row_start[n], row_start[n+1])
   std::vector<int64_t> column_start; // slots of particle n as j: column_slots[column_start[n] ...]
   std::vector<int32_t> column_slots;
+  std::vector<int32_t> column_of_slot;  // where slot k stands in column_slots
   std::vector<std::size_t> task_start;  // particle ranges [task_start[t], task_start[t+1]) of
                                         // about task_slots slots each; fixed by the list alone
 

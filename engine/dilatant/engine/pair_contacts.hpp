@@ -51,14 +51,24 @@ class PairContacts {
   void save(BinaryWriter& w) const;
   void load(BinaryReader& r);
 
-  /// Adds to force/torque the contributions of particle n's contacts as j.
-  void add_as_j(const NeighborList& nl, std::size_t n, Vec3d& force, Vec3d& torque) const;
+  /// Adds to force/torque the contributions of particle n's contacts as j, in
+  /// column order: one contiguous run of entries, zero for pairs not touching.
+  void add_as_j(const NeighborList& nl, std::size_t n, Vec3d& force, Vec3d& torque) const {
+    Vec3d f = force, t = torque;
+    const auto end = static_cast<std::size_t>(nl.column_start[n + 1]);
+    for (auto m = static_cast<std::size_t>(nl.column_start[n]); m < end; ++m) {
+      const JSide& c = j_side_[m];
+      f.x += c.force[0], f.y += c.force[1], f.z += c.force[2];
+      t.x += c.torque[0], t.y += c.torque[1], t.z += c.torque[2];
+    }
+    force = f, torque = t;
+  }
 
   std::size_t size() const { return flag_.size(); }
   bool touching(std::size_t k) const { return flag_[k] != 0; }
   /// Force on i of a touching slot (N).
-  Vec3d force(std::size_t k) const {
-    const JSide& c = j_side_[static_cast<std::size_t>(contact_of_slot_[k])];
+  Vec3d force(std::size_t k, const NeighborList& nl) const {
+    const JSide& c = j_side_[static_cast<std::size_t>(nl.column_of_slot[k])];
     return {-c.force[0], -c.force[1], -c.force[2]};
   }
   Vec3d shear(std::size_t k) const { return {shear_x_[k], shear_y_[k], shear_z_[k]}; }
@@ -69,13 +79,12 @@ class PairContacts {
   AlignedVector<double> friction_;
   AlignedVector<double> shear_x_, shear_y_, shear_z_;
   AlignedVector<uint8_t> flag_;
-  // What particle j receives from a touching contact, stored together (one cache
-  // line) at the contact's place in the scratch layout; contact_of_slot_ finds it.
+  // What particle j receives from each slot, in the neighbour list's column order
+  // so that a particle's entries are contiguous; zero while the pair does not touch.
   struct JSide {
     double force[3], torque[3];
   };
   AlignedVector<JSide> j_side_;
-  AlignedVector<int32_t> contact_of_slot_;  // valid while the slot's flag is set
   // Scratch, laid out by slot range so each force task has its own part.
   AlignedVector<int32_t> touching_slot_, touching_i_, touching_j_, separated_;
   AlignedVector<double> res_[9];

@@ -93,9 +93,11 @@ class Simulation {
   double kinetic_energy() const;
 
  private:
-  void compute_forces(bool update_history);
-  void initial_integrate();
-  void final_integrate();
+  /// Pair, gravity and wall forces; with `final_kick`, each particle's second half
+  /// kick follows as soon as its force is complete (one pass instead of two).
+  void compute_forces(bool update_history, bool final_kick);
+  /// First half kick and drift; returns whether the neighbour list must be rebuilt.
+  bool initial_integrate();
   void check_health(const char* where) const;
   void update_index_of_id();
 
