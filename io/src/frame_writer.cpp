@@ -105,6 +105,10 @@ FrameWriter::FrameWriter(const std::string& path, const RunMetadata& metadata, W
     impl_->frames = group_handle(H5Gopen2(impl_->file.get(), frames_group_name, H5P_DEFAULT));
     for (const std::string& name : index.incomplete) H5Ldelete(impl_->frames.get(), name.c_str(), H5P_DEFAULT);
     for (const FrameEntry& entry : index.complete) {
+      if (options.keep_frames_up_to >= 0 && entry.step > options.keep_frames_up_to) {
+        H5Ldelete(impl_->frames.get(), entry.name.c_str(), H5P_DEFAULT);
+        continue;
+      }
       Handle group = group_handle(H5Gopen2(impl_->frames.get(), entry.name.c_str(), H5P_DEFAULT));
       const Location at{group.get(), path, "/frames/" + entry.name};
       Handle ids = dataset_handle(H5Dopen2(group.get(), "id", H5P_DEFAULT));
@@ -112,6 +116,8 @@ FrameWriter::FrameWriter(const std::string& path, const RunMetadata& metadata, W
       const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get()));
       impl_->written.push_back({entry.step, read_double_attribute(at, "time"), n});
     }
+    if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path + ": cannot flush");
+    if (options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);
     return;
   }
   if (options.mode == OpenMode::create_new && file_exists(path)) {

@@ -21,6 +21,9 @@ struct WriterOptions {
   OpenMode mode = OpenMode::create_new;
   int deflate_level = 4;  // 0 disables compression
   bool write_xdmf = true;
+  // append only: frames after this step are dropped (a restart from a checkpoint
+  // rewrites them); negative keeps every complete frame.
+  std::int64_t keep_frames_up_to = -1;
 };
 
 class FrameWriter {
