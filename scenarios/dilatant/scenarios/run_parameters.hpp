@@ -1,0 +1,39 @@
+#pragma once
+// The keys every scenario shares (Table 1 of the study and the run controls) and the
+// engine settings derived from them, with the checks that involve several keys
+// (diameters, the timestep against the shortest contact duration, cadences).
+#include <cstdint>
+
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/scenarios/config.hpp"
+
+namespace dilatant {
+
+/// Declares [run], [particles], [material], [contact] and [numerics] with the study's values.
+void add_common_keys(Config& config);
+
+struct RunParameters {
+  Material material;
+  SimulationSettings settings;  // gravity is the scenario's
+  double mean_diameter = 0;     // m
+  double diameter_min = 0, diameter_max = 0;  // m
+  std::size_t count = 0;
+  uint64_t seed = 1;
+  int64_t end_step = 0;         // the run stops after this step (total, over restarts)
+  int64_t frame_steps = 0;      // steps between frames
+  int64_t series_steps = 0;     // steps between time-series rows
+  int64_t checkpoint_every = 0; // frames between checkpoints
+  double contact_duration = 0;  // s, the shortest (two smallest particles)
+};
+
+/// Validates the cross-key rules and derives the engine settings; throws ConfigError.
+RunParameters derive_run_parameters(const Config& config);
+
+/// Duration of a head-on contact of two particles of diameter d: Hooke from its
+/// constants (damped oscillator), Hertz for an impact at the characteristic velocity.
+double contact_duration(const Material& m, const ContactSettings& s, ContactModel model, double diameter);
+
+/// Mean of d^3 for diameters uniform in [a, b]: the mean particle volume is pi/6 of it.
+double mean_diameter_cubed(double a, double b);
+
+}  // namespace dilatant

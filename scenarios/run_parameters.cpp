@@ -1,0 +1,128 @@
+#include "dilatant/scenarios/run_parameters.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace dilatant {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+
+std::string fmt4(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+}  // namespace
+
+void add_common_keys(Config& c) {
+  c.add_integer("run.seed", 1, "random seed of the packing", Range::non_negative());
+  c.add_integer("run.threads", 1, "worker threads", Range::closed(1, 1024));
+  c.add_real("run.duration", 25.0, "s", "simulated time to run (used when run.steps = 0)", Range::non_negative());
+  c.add_integer("run.steps", 0, "steps to run in total; 0: from run.duration", Range::non_negative());
+  c.add_real("run.frame_every", 0.1, "s", "simulated time between stored frames", Range::positive());
+  c.add_real("run.series_every", 1e-3, "s", "simulated time between time-series rows", Range::positive());
+  c.add_integer("run.checkpoint_every", 10, "frames between checkpoints", Range::closed(1, 1e9));
+
+  c.add_integer("particles.count", 7400, "particles in total, wall particles included", Range::closed(1, 1e9));
+  c.add_real("particles.mean_diameter", 0.8e-3, "m", "mean particle diameter d_m", Range::positive());
+  c.add_real("particles.diameter_min_ratio", 0.8, "1", "smallest diameter / d_m (uniform by number)",
+             Range{0, 1, true, false});
+  c.add_real("particles.diameter_max_ratio", 1.2, "1", "largest diameter / d_m", Range::closed(1, 10));
+
+  c.add_real("material.density", 2500, "kg/m^3", "particle density rho_s", Range::positive());
+  c.add_real("material.youngs_modulus", 1e9, "Pa", "Young's modulus", Range::positive());
+  c.add_real("material.poisson_ratio", 0.5, "1", "Poisson's ratio", Range::closed(0, 0.5));
+  c.add_real("material.restitution", 0.1, "1", "coefficient of restitution", Range{0, 1, true, false});
+  c.add_real("material.friction", 0.4, "1", "friction coefficient (particle-particle and particle-wall)",
+             Range::non_negative());
+
+  c.add_text("contact.model", "hooke", "normal contact law", {"hooke", "hertz"});
+  c.add_real("contact.characteristic_velocity", 1.0, "m/s",
+             "characteristic velocity of the Hookean stiffness (and of the Hertz contact-time check)",
+             Range::positive());
+  c.add_bool("contact.tangential_damping", false, "tangential damping (LIGGGHTS tangential_damping)");
+  c.add_bool("contact.limit_force", false, "clip the normal force at zero (LIGGGHTS limitForce)");
+  c.add_text("contact.history", "zero_on_separation", "tangential history of a pair that separates",
+             {"zero_on_separation", "keep_until_rebuild"});
+
+  c.add_real("numerics.timestep", 1e-6, "s", "timestep", Range::positive());
+  c.add_real("numerics.skin", 1e-4, "m", "neighbour-list skin", Range::positive());
+  c.add_bool("numerics.use_simd", true, "SIMD pair kernel (false: the scalar reference)");
+}
+
+double mean_diameter_cubed(double a, double b) {
+  if (b <= a) return a * a * a;
+  return (b * b * b * b - a * a * a * a) / (4 * (b - a));
+}
+
+double contact_duration(const Material& m, const ContactSettings& s, ContactModel model, double d) {
+  const double r = 0.5 * d;
+  const double reff = 0.5 * r;
+  const double meff = 0.5 * m.density * 4.0 / 3.0 * pi * r * r * r;
+  const MaterialPair pair = combine(m, m);
+  if (model == ContactModel::hooke) {
+    const Hooke::Constants k = Hooke::pair_constants(s, pair, reff, meff);
+    const double omega0 = std::sqrt(k[0] / meff);
+    const double zeta = k[1] / (2 * std::sqrt(k[0] * meff));
+    return pi / (omega0 * std::sqrt(1 - zeta * zeta));
+  }
+  // Elastic Hertz impact at speed v: t_c = 2.868 (m*^2 / (R* Y*^2 v))^(1/5).
+  const double y = pair.effective_youngs, v = s.characteristic_velocity;
+  return 2.868 * std::pow(meff * meff / (reff * y * y * v), 0.2);
+}
+
+RunParameters derive_run_parameters(const Config& c) {
+  RunParameters p;
+  p.material.density = c.real("material.density");
+  p.material.youngs_modulus = c.real("material.youngs_modulus");
+  p.material.poisson_ratio = c.real("material.poisson_ratio");
+  p.material.restitution = c.real("material.restitution");
+  p.material.friction = c.real("material.friction");
+
+  SimulationSettings& s = p.settings;
+  s.timestep = c.real("numerics.timestep");
+  s.skin = c.real("numerics.skin");
+  s.use_simd = c.boolean("numerics.use_simd");
+  s.threads = static_cast<int>(c.integer("run.threads"));
+  s.model = contact_model_from_name(c.text("contact.model"));
+  s.contact.characteristic_velocity = c.real("contact.characteristic_velocity");
+  s.contact.tangential_damping = c.boolean("contact.tangential_damping");
+  s.contact.limit_force = c.boolean("contact.limit_force");
+  s.contact.history = c.text("contact.history") == "keep_until_rebuild" ? HistoryMode::keep_until_rebuild
+                                                                        : HistoryMode::zero_on_separation;
+
+  p.mean_diameter = c.real("particles.mean_diameter");
+  p.diameter_min = p.mean_diameter * c.real("particles.diameter_min_ratio");
+  p.diameter_max = p.mean_diameter * c.real("particles.diameter_max_ratio");
+  p.count = static_cast<std::size_t>(c.integer("particles.count"));
+  p.seed = static_cast<uint64_t>(c.integer("run.seed"));
+
+  p.contact_duration = contact_duration(p.material, s.contact, s.model, p.diameter_min);
+  if (s.timestep > 0.1 * p.contact_duration)
+    throw ConfigError(c.describe("numerics.timestep") + "above a tenth of the shortest contact duration (t_c = " +
+                      fmt4(p.contact_duration * 1e6) + " us for two particles of " +
+                      fmt4(p.diameter_min * 1e3) + " mm, " + c.text("contact.model") +
+                      "): must be <= " + fmt4(0.1 * p.contact_duration) + " s");
+  if (s.skin > p.diameter_min)
+    throw ConfigError(c.describe("numerics.skin") + "must not exceed the smallest diameter (" +
+                      fmt4(p.diameter_min) + " m)");
+
+  const double dt = s.timestep;
+  auto steps_of = [&](const char* key) {
+    const int64_t n = static_cast<int64_t>(std::llround(c.real(key) / dt));
+    if (n < 1) throw ConfigError(c.describe(key) + "shorter than one timestep (" + fmt4(dt) + " s)");
+    return n;
+  };
+  p.frame_steps = steps_of("run.frame_every");
+  p.series_steps = steps_of("run.series_every");
+  if (p.frame_steps % p.series_steps != 0)
+    throw ConfigError(c.describe("run.frame_every") + "must be a whole multiple of run.series_every (" +
+                      fmt4(c.real("run.series_every")) + " s), so checkpoints fall on series rows");
+  p.end_step = c.integer("run.steps") > 0 ? c.integer("run.steps")
+                                          : static_cast<int64_t>(std::llround(c.real("run.duration") / dt));
+  p.checkpoint_every = c.integer("run.checkpoint_every");
+  return p;
+}
+
+}  // namespace dilatant
