@@ -90,7 +90,7 @@ std::vector<ParticleInit> insert_random(const InsertionRegion& region, const Dom
     for (std::size_t attempt = 0; attempt < spec.max_attempts_per_particle && !placed; ++attempt) {
       const Vec3d x{rng.uniform(counter++, a[0], b[0]), rng.uniform(counter++, a[1], b[1]),
                     rng.uniform(counter++, a[2], b[2])};
-      if (grid.overlaps(x, r)) continue;
+      if ((spec.accept && !spec.accept(x, r)) || grid.overlaps(x, r)) continue;
       grid.add(x, r);
       ParticleInit p;
       p.id = spec.first_id + static_cast<int64_t>(n);

@@ -13,8 +13,9 @@ double mean_cube(double a, double b) { return (b * b * b * b - a * a * a * a) / 
 
 ShearedBed build_sheared_bed(const ShearedBedSpec& spec) {
   const double pi = 3.14159265358979323846;
-  const double dmin = spec.mean_diameter * (1 - spec.diameter_spread);
-  const double dmax = spec.mean_diameter * (1 + spec.diameter_spread);
+  const bool explicit_range = spec.diameter_min > 0 && spec.diameter_max > 0;
+  const double dmin = explicit_range ? spec.diameter_min : spec.mean_diameter * (1 - spec.diameter_spread);
+  const double dmax = explicit_range ? spec.diameter_max : spec.mean_diameter * (1 + spec.diameter_spread);
   const double v_mean = pi / 6 * mean_cube(dmin, dmax);
   const double area = spec.length_x * spec.length_y;
   const double h_insert = static_cast<double>(spec.count) * v_mean / (0.25 * area);
@@ -32,6 +33,7 @@ ShearedBed build_sheared_bed(const ShearedBedSpec& spec) {
 
   SimulationSettings s;
   s.gravity = {0, 0, -spec.settle_gravity};
+  s.timestep = spec.timestep;
   s.threads = spec.threads;
   Simulation sim(settle, {spec.material}, s);
   for (const ParticleInit& p : inserted) sim.add_particle(p);

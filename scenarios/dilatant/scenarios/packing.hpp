@@ -1,6 +1,7 @@
 #pragma once
 // Packing generation: random sequential insertion without overlap, then settling.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "dilatant/engine/simulation.hpp"
@@ -19,6 +20,8 @@ struct InsertionSpec {
   int64_t first_id = 0;
   int material = 0;
   std::size_t max_attempts_per_particle = 2000;
+  // Optional shape inside the region: a centre x of radius r is kept only if accept(x, r).
+  std::function<bool(const Vec3d&, double)> accept;
 };
 
 /// Places spheres one by one at random positions where they overlap nothing placed

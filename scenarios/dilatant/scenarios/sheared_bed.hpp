@@ -19,6 +19,9 @@ struct ShearedBedSpec {
   double length_y = 9.6e-3;        // m, periodic
   double mean_diameter = 0.8e-3;   // m
   double diameter_spread = 0.2;    // diameters uniform in mean*(1 -+ spread)
+  double diameter_min = 0;         // m; when both are > 0 they replace mean*(1 -+ spread)
+  double diameter_max = 0;         // m
+  double timestep = 1e-6;          // s, of the settling run
   double settle_gravity = 100.0;   // m/s^2, only to settle fast; the bed has none after
   double wall_velocity = 1.0;      // m/s, +x velocity of the top layer
   double wall_thickness = 2.0;     // in mean diameters, of each frozen layer
