@@ -7,3 +7,25 @@ target_link_libraries(dilatant_scenarios PUBLIC dilatant_engine PRIVATE dilatant
 
 add_executable(dilatant-demo demo_main.cpp)
 target_link_libraries(dilatant-demo PRIVATE dilatant_scenarios CLI11::CLI11 dilatant_warnings)
+
+# The scenario layer: config, runner, the study's geometries (docs/scenarios.md).
+add_library(dilatant_scenario_runner STATIC
+  config.cpp
+  run_parameters.cpp
+  run_state.cpp
+  frame_capture.cpp
+  series_file.cpp
+  progress.cpp
+  runner.cpp
+  particle_wall_cell.cpp
+  hopper.cpp
+  box.cpp)
+target_link_libraries(dilatant_scenario_runner
+  PUBLIC dilatant_scenarios dilatant_io
+  PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11 dilatant_warnings)
+
+foreach(scenario shear_cell shear_cell_gravity chute hopper box)
+  string(REPLACE "_" "-" exe "dilatant-${scenario}")
+  add_executable(${exe} ${scenario}_main.cpp)
+  target_link_libraries(${exe} PRIVATE dilatant_scenario_runner dilatant_warnings)
+endforeach()

@@ -1,0 +1,151 @@
+#include "dilatant/scenarios/box.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "dilatant/scenarios/lammps_dump.hpp"
+#include "dilatant/scenarios/packing.hpp"
+
+namespace dilatant {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+Vec3d vec(const Real3& a) { return {a[0], a[1], a[2]}; }
+
+class Box : public Scenario {
+ public:
+  std::string name() const override { return "box"; }
+
+  void add_keys(Config& c) const override {
+    c.set_default("particles.count", int64_t{1000});
+    c.set_default("run.duration", 0.01);
+    c.set_default("run.frame_every", 1e-3);
+    c.add_real3("box.lo", {0, 0, 0}, "m", "lower corner (ignored when importing: the dump's box is used)");
+    c.add_real3("box.hi", {0.01, 0.01, 0.02}, "m", "upper corner (ignored when importing)");
+    c.add_bool3("box.periodic", {true, true, false}, "periodic per axis (ignored when importing)");
+    c.add_bool("box.bounded_axis_walls", true, "planar walls at lo and hi of every bounded axis");
+    c.add_walls("box.walls", "extra planar walls");
+    c.add_real3("box.gravity", {0, 0, -9.81}, "m/s^2", "gravity");
+    c.add_text("box.import", "", "LIGGGHTS/LAMMPS dump custom file to start from (empty: random insertion)");
+    c.add_integer("box.import_free_type", 1, "dump type of free particles (other types are kinematic)",
+                  Range::closed(1, 1000));
+    c.add_text("box.export", "final.dump", "dump written at the end (relative: inside --out; empty: none)");
+  }
+
+  void check(const Config& c, const RunParameters& run) const override {
+    if (!c.text("box.import").empty()) {
+      if (!std::filesystem::exists(c.text("box.import")))
+        throw ConfigError(c.describe("box.import") + "no such file");
+      return;
+    }
+    const Vec3d l = vec(c.real3("box.hi")) - vec(c.real3("box.lo"));
+    if (!(l.x > 0 && l.y > 0 && l.z > 0))
+      throw ConfigError(c.describe("box.hi") + "must exceed box.lo = " + to_toml_value(c.value("box.lo")) +
+                        " on every axis");
+    const double phi = static_cast<double>(run.count) * pi / 6 *
+                       mean_diameter_cubed(run.diameter_min, run.diameter_max) / (l.x * l.y * l.z);
+    if (phi > 0.3)
+      throw ConfigError(c.describe("particles.count") + "would fill the box to a volume fraction of " +
+                        std::to_string(phi) + "; random insertion needs <= 0.3: enlarge the box or import a packing");
+  }
+
+  ScenarioSetup build(const Config& c, const RunParameters& run) override {
+    ScenarioSetup s;
+    s.gravity = vec(c.real3("box.gravity"));
+    if (c.text("box.import").empty()) {
+      s.domain.lo = vec(c.real3("box.lo"));
+      s.domain.hi = vec(c.real3("box.hi"));
+      const Bool3 p = c.bool3("box.periodic");
+      s.domain.periodic = {p[0], p[1], p[2]};
+      InsertionSpec ins;
+      ins.count = run.count;
+      ins.diameter_min = run.diameter_min;
+      ins.diameter_max = run.diameter_max;
+      ins.seed = run.seed;
+      s.particles = insert_random({s.domain.lo, s.domain.hi}, s.domain, ins);
+    } else {
+      const DumpFrame dump = read_dump(c.text("box.import"));
+      s.domain = dump.domain;
+      first_step_ = dump.step;
+      const int free_type = static_cast<int>(c.integer("box.import_free_type"));
+      int max_type = 1;
+      for (const DumpParticle& d : dump.particles) {
+        ParticleInit p = d.particle;
+        p.mass = d.mass;
+        p.material = std::max(d.type, 1) - 1;
+        p.group = d.type == free_type ? Group::free : Group::kinematic;
+        max_type = std::max(max_type, d.type);
+        s.particles.push_back(p);
+      }
+      s.material_count = static_cast<std::size_t>(max_type);
+    }
+    if (c.boolean("box.bounded_axis_walls")) {
+      for (int a = 0; a < 3; ++a) {
+        if (s.domain.periodic[static_cast<std::size_t>(a)]) continue;
+        Vec3d n{a == 0 ? 1.0 : 0.0, a == 1 ? 1.0 : 0.0, a == 2 ? 1.0 : 0.0};
+        s.walls.push_back(Wall::plane(s.domain.lo, n));
+        s.walls.push_back(Wall::plane(s.domain.hi, n));
+      }
+    }
+    for (const PlaneWallSpec& w : c.walls("box.walls")) {
+      Wall plane = Wall::plane(w.point, (1 / std::sqrt(dot(w.normal, w.normal))) * w.normal);
+      plane.velocity = w.velocity;
+      plane.translates = w.translates;
+      s.walls.push_back(plane);
+    }
+    return s;
+  }
+
+  std::vector<std::string> series_columns() const override {
+    return {"kinetic_energy", "mean_velocity_x", "mean_velocity_y", "mean_velocity_z", "contacts"};
+  }
+
+  std::vector<double> series_row(const Simulation& sim) override {
+    const ParticleStore& s = sim.particles();
+    Vec3d v{0, 0, 0};
+    double free = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.is_free(i)) v = v + s.velocity(i), free += 1;
+    if (free > 0) v = (1 / free) * v;
+    return {sim.kinetic_energy(), v.x, v.y, v.z, static_cast<double>(sim.pair_contact_records().size())};
+  }
+
+  void save_state(RunState& st) const override { st.set_int("box.first_step", first_step_); }
+  void load_state(const RunState& st) override { first_step_ = st.get_int("box.first_step"); }
+
+  void finish(const Simulation& sim, const Config& c, const std::string& out_dir) override {
+    const std::string name = c.text("box.export");
+    if (name.empty()) return;
+    const std::filesystem::path path = std::filesystem::path(name).is_absolute()
+                                           ? std::filesystem::path(name)
+                                           : std::filesystem::path(out_dir) / name;
+    DumpFrame f;
+    f.step = first_step_ + sim.step();
+    f.domain = sim.domain();
+    const ParticleStore& s = sim.particles();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      DumpParticle d;
+      d.particle.id = s.id[i];
+      d.particle.radius = s.radius[i];
+      d.particle.position = {sim.domain().wrap(0, s.x[i]), sim.domain().wrap(1, s.y[i]), sim.domain().wrap(2, s.z[i])};
+      d.particle.velocity = s.velocity(i);
+      d.particle.angular_velocity = s.angular_velocity(i);
+      d.type = s.material[i] + 1;
+      d.mass = s.mass[i];
+      f.particles.push_back(d);
+    }
+    write_dump(path.string(), f);
+  }
+
+ private:
+  int64_t first_step_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Scenario> make_box() { return std::make_unique<Box>(); }
+
+}  // namespace dilatant

@@ -1,0 +1,25 @@
+#pragma once
+// The study's three cells between particle walls (PAPER.md a-c), periodic in x and y:
+//   shear_cell          top wall slides at Vw in x and floats in z under Pw; no gravity
+//   shear_cell_gravity  the same with gravity along -z (Pw 200 Pa, Vw 4 m/s)
+//   chute               both walls fixed; gravity along x, parallel to them
+// Walls are dense layers of the particles themselves, frozen (kinematic) after the
+// packing settled (sheared_bed.hpp).
+//
+// Top-wall control law (shear cells): the top layer is one rigid body of mass M
+// (default: the mass of its particles) moving at (Vw, 0, w). After every step,
+//   w += dt * ((F_z - Pw A) / M - w / tau),   F_z = sum of the z forces on the top-layer particles,
+// and w becomes the z velocity of every top-layer particle for the next step. The
+// damping (time tau, default 1 ms) stops the bed sloshing between the walls; it
+// vanishes on average once the height is steady, so then F_z = Pw A on average.
+#include <memory>
+
+#include "dilatant/scenarios/scenario.hpp"
+
+namespace dilatant {
+
+enum class CellKind { shear_cell, shear_cell_gravity, chute };
+
+std::unique_ptr<Scenario> make_particle_wall_cell(CellKind kind);
+
+}  // namespace dilatant

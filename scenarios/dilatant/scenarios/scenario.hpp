@@ -1,0 +1,51 @@
+#pragma once
+// What a geometry supplies to the shared runner (runner.hpp): its keys and checks,
+// its initial state, an optional per-step control, and its time-series columns.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/scenarios/config.hpp"
+#include "dilatant/scenarios/run_parameters.hpp"
+#include "dilatant/scenarios/run_state.hpp"
+
+namespace dilatant {
+
+/// Everything a Simulation is constructed from, plus the particles of a new run.
+struct ScenarioSetup {
+  Domain domain;
+  Vec3d gravity{0, 0, 0};
+  std::size_t material_count = 1;  // copies of the one material (e.g. one per dump type)
+  std::vector<Wall> walls;
+  std::vector<ParticleInit> particles;  // empty when resuming
+};
+
+class Scenario {
+ public:
+  virtual ~Scenario() = default;
+  /// Name in outputs and messages ("shear_cell", "hopper", ...).
+  virtual std::string name() const = 0;
+  /// Declares the geometry's keys and changes common defaults (after add_common_keys).
+  virtual void add_keys(Config& config) const = 0;
+  /// Checks that need the derived parameters (e.g. geometry that cannot hold the
+  /// particles); throws ConfigError. Runs before any output is written.
+  virtual void check(const Config&, const RunParameters&) const {}
+  /// Builds the initial state (packing, walls) of a new run.
+  virtual ScenarioSetup build(const Config& config, const RunParameters& run) = 0;
+  /// Called once the Simulation holds its particles (new run or checkpoint).
+  virtual void start(Simulation&, const Config&) {}
+  /// True when after_step must run after every step (a controlled wall).
+  virtual bool controls_each_step() const { return false; }
+  virtual void after_step(Simulation&) {}
+  virtual std::vector<std::string> series_columns() const = 0;
+  /// One time-series row (averages since the last row where the scenario keeps them).
+  virtual std::vector<double> series_row(const Simulation& sim) = 0;
+  /// Scenario state a checkpoint must carry (e.g. the top wall's velocity).
+  virtual void save_state(RunState&) const {}
+  virtual void load_state(const RunState&) {}
+  /// At the end of the run (e.g. export a dump into the output directory).
+  virtual void finish(const Simulation&, const Config&, const std::string& /*out_dir*/) {}
+};
+
+}  // namespace dilatant

@@ -1,0 +1,194 @@
+#include "dilatant/scenarios/hopper.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "dilatant/engine/error.hpp"
+#include "dilatant/scenarios/packing.hpp"
+
+namespace dilatant {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+std::string mm(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g mm", v * 1e3);
+  return buf;
+}
+
+struct HopperShape {
+  double outlet = 0, tan_angle = 0, wall_height = 0, depth = 0;
+  double half_width(double z) const { return 0.5 * outlet + z * tan_angle; }
+  // Height a bed of volume `bulk` fills: outlet*h + tan*h^2 = bulk / depth.
+  double fill_height(double bulk) const {
+    const double a = tan_angle, b = outlet, c = -bulk / depth;
+    return a > 0 ? (-b + std::sqrt(b * b - 4 * a * c)) / (2 * a) : -c / b;
+  }
+  std::vector<Wall> walls(double height) const {
+    const double top = half_width(height) - half_width(0);
+    return {Wall::rectangle({0.5 * outlet, 0, 0}, {top, 0, height}, {0, depth, 0}),
+            Wall::rectangle({-0.5 * outlet, 0, 0}, {-top, 0, height}, {0, depth, 0})};
+  }
+};
+
+class Hopper : public Scenario {
+ public:
+  std::string name() const override { return "hopper"; }
+
+  void add_keys(Config& c) const override {
+    c.set_default("particles.count", int64_t{53125});
+    c.add_real("hopper.outlet_width", 6.4e-3, "m", "outlet width W along x at z = 0", Range::positive());
+    c.add_real("hopper.half_angle_deg", 5.0, "degrees", "angle of each wall from the vertical",
+               Range{0, 80, false, false});
+    c.add_real("hopper.wall_height", 0.2, "m", "height of the walls above the outlet", Range::positive());
+    c.add_real("hopper.depth", 8e-3, "m", "periodic width along y", Range::positive());
+    c.add_real("hopper.fall_below", 0.02, "m", "free-fall space below the outlet (periodic z wraps it to the top)",
+               Range::positive());
+    c.add_real("hopper.fall_above", 0.02, "m", "free-fall space above the walls", Range::non_negative());
+    c.add_real("hopper.settle_gravity", 50.0, "m/s^2", "gravity that settles the fill with the outlet closed",
+               Range::positive());
+    c.add_real3("hopper.gravity", {0, 0, -9.81}, "m/s^2", "gravity during the discharge");
+  }
+
+  static HopperShape shape(const Config& c) {
+    return {c.real("hopper.outlet_width"), std::tan(c.real("hopper.half_angle_deg") * pi / 180),
+            c.real("hopper.wall_height"), c.real("hopper.depth")};
+  }
+
+  static double solid_volume(const RunParameters& run) {
+    return static_cast<double>(run.count) * pi / 6 * mean_diameter_cubed(run.diameter_min, run.diameter_max);
+  }
+
+  void check(const Config& c, const RunParameters& run) const override {
+    if (c.real("hopper.outlet_width") < 5 * run.mean_diameter)
+      throw ConfigError(c.describe("hopper.outlet_width") + "must be at least 5 mean diameters (" +
+                        mm(5 * run.mean_diameter) + "), narrower outlets clog");
+    if (c.real("hopper.depth") < 4 * run.diameter_max)
+      throw ConfigError(c.describe("hopper.depth") + "the periodic depth must be at least 4 largest diameters (" +
+                        mm(4 * run.diameter_max) + ")");
+    const HopperShape h = shape(c);
+    const double fill = h.fill_height(solid_volume(run) / 0.6);
+    if (fill > h.wall_height - 5 * run.mean_diameter)
+      throw ConfigError(c.describe("particles.count") + "fills the hopper to about " + mm(fill) +
+                        ", above its walls less 5 diameters (hopper.wall_height = " + mm(h.wall_height) +
+                        "): use fewer particles or taller walls");
+  }
+
+  ScenarioSetup build(const Config& c, const RunParameters& run) override {
+    const HopperShape h = shape(c);
+    const double dmax = run.diameter_max;
+    // Random insertion stays below a volume fraction of about 0.3: insert into a
+    // taller wedge, settle with the outlet closed, then open it.
+    const double insert_height = h.fill_height(solid_volume(run) / 0.25);
+    const double settle_height = std::max(insert_height, h.wall_height) + 2 * dmax;
+    const double x_half = h.half_width(settle_height) + 2 * dmax;
+
+    Domain settle;
+    settle.lo = {-x_half, 0, -dmax};
+    settle.hi = {x_half, h.depth, settle_height + 2 * dmax};
+    settle.periodic = {false, true, false};
+    InsertionSpec ins;
+    ins.count = run.count;
+    ins.diameter_min = run.diameter_min;
+    ins.diameter_max = run.diameter_max;
+    ins.seed = run.seed;
+    const double cos_angle = 1 / std::sqrt(1 + h.tan_angle * h.tan_angle);
+    ins.accept = [&](const Vec3d& x, double r) { return std::abs(x.x) <= h.half_width(x.z) - r / cos_angle; };
+    const auto inserted =
+        insert_random({{-x_half, 0, 0}, {x_half, h.depth, insert_height}}, settle, ins);
+
+    SimulationSettings s = run.settings;
+    const double g = c.real("hopper.settle_gravity");
+    s.gravity = {0, 0, -g};
+    Simulation sim(settle, {run.material}, s);
+    for (const ParticleInit& p : inserted) sim.add_particle(p);
+    for (const Wall& w : h.walls(settle_height)) sim.add_wall(w);
+    sim.add_wall(Wall::plane({0, 0, 0}, {0, 0, 1}));  // closes the outlet while settling
+    const double m_mean = run.material.density * solid_volume(run) / static_cast<double>(run.count);
+    const double v_settled = 0.01 * std::sqrt(g * run.mean_diameter);
+    for (int chunk = 0; chunk < 1000; ++chunk) {
+      sim.run(1000);
+      const double v_rms = std::sqrt(2 * sim.kinetic_energy() / (m_mean * static_cast<double>(run.count)));
+      if (chunk >= 20 && v_rms < v_settled) break;
+    }
+
+    ScenarioSetup out;
+    out.particles = snapshot(sim);
+    double top = 0;
+    for (ParticleInit& p : out.particles) {
+      p.velocity = p.angular_velocity = {0, 0, 0};
+      top = std::max(top, p.position.z + p.radius);
+    }
+    if (top > h.wall_height)
+      throw SimulationError("hopper: the settled fill reaches " + mm(top) + ", above hopper.wall_height = " +
+                            mm(h.wall_height));
+    const double x_run = h.half_width(h.wall_height) + 2 * dmax;
+    out.domain.lo = {-x_run, 0, -c.real("hopper.fall_below")};
+    out.domain.hi = {x_run, h.depth, h.wall_height + c.real("hopper.fall_above")};
+    out.domain.periodic = {false, true, true};
+    const Real3 gr = c.real3("hopper.gravity");
+    out.gravity = {gr[0], gr[1], gr[2]};
+    out.walls = h.walls(h.wall_height);
+    return out;
+  }
+
+  void start(Simulation& sim, const Config& c) override {
+    wall_height_ = c.real("hopper.wall_height");
+    remember_heights(sim);
+  }
+
+  std::vector<std::string> series_columns() const override {
+    return {"particles", "below_outlet", "discharge_rate", "fill_height", "mean_velocity_z", "kinetic_energy"};
+  }
+
+  std::vector<double> series_row(const Simulation& sim) override {
+    // Mass that crossed z = 0 downwards since the last row, per second.
+    const ParticleStore& s = sim.particles();
+    double crossed = 0, below = 0, vz = 0, free = 0;
+    std::vector<double> heights;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (!s.is_free(i)) continue;
+      const double z = sim.domain().wrap(2, s.z[i]);
+      const auto id = static_cast<std::size_t>(s.id[i]);
+      if (z < 0) below += 1;
+      if (z < 0 && id < above_.size() && above_[id]) crossed += s.mass[i];
+      vz += s.vz[i], free += 1;
+      if (z >= 0 && z <= wall_height_) heights.push_back(z);
+    }
+    const double interval = sim.time() - last_time_;
+    remember_heights(sim);
+    double fill = 0;
+    if (!heights.empty()) {  // the bed's top, past the few recycled particles falling in
+      const std::size_t k = heights.size() * 98 / 100;
+      std::nth_element(heights.begin(), heights.begin() + static_cast<std::ptrdiff_t>(k), heights.end());
+      fill = heights[k];
+    }
+    return {static_cast<double>(s.size()), below, interval > 0 ? crossed / interval : 0, fill,
+            free > 0 ? vz / free : 0, sim.kinetic_energy()};
+  }
+
+ private:
+  // Whether each particle (by id) was above the outlet at the last row. A restart
+  // recomputes this from the checkpoint, which falls on a row.
+  void remember_heights(const Simulation& sim) {
+    const ParticleStore& s = sim.particles();
+    int64_t max_id = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) max_id = std::max(max_id, s.id[i]);
+    above_.assign(static_cast<std::size_t>(max_id) + 1, 0);
+    for (std::size_t i = 0; i < s.size(); ++i)
+      above_[static_cast<std::size_t>(s.id[i])] = sim.domain().wrap(2, s.z[i]) >= 0;
+    last_time_ = sim.time();
+  }
+
+  std::vector<char> above_;
+  double last_time_ = 0, wall_height_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Scenario> make_hopper() { return std::make_unique<Hopper>(); }
+
+}  // namespace dilatant

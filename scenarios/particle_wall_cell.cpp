@@ -1,0 +1,210 @@
+#include "dilatant/scenarios/particle_wall_cell.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "dilatant/scenarios/sheared_bed.hpp"
+
+namespace dilatant {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+std::string mm(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g mm", v * 1e3);
+  return buf;
+}
+
+// Sums over one wall's particles, in id order (independent of the engine's ordering).
+struct WallSums {
+  double fx = 0, fz = 0, z = 0;
+};
+
+class ParticleWallCell : public Scenario {
+ public:
+  explicit ParticleWallCell(CellKind kind) : kind_(kind) {}
+
+  std::string name() const override {
+    return kind_ == CellKind::shear_cell ? "shear_cell" : kind_ == CellKind::chute ? "chute" : "shear_cell_gravity";
+  }
+
+  void add_keys(Config& c) const override {
+    const std::string p = name() + ".";
+    c.add_real(p + "length_x", 9.6e-3, "m", "periodic length along x", Range::positive());
+    c.add_real(p + "length_y", 9.6e-3, "m", "periodic length along y", Range::positive());
+    c.add_real(p + "wall_thickness", 2.0, "1", "thickness of each frozen particle wall, in mean diameters",
+               Range::positive());
+    c.add_real(p + "settle_gravity", 100.0, "m/s^2", "gravity along -z that settles the packing before the run",
+               Range::positive());
+    const Real3 g = kind_ == CellKind::shear_cell ? Real3{0, 0, 0}
+                    : kind_ == CellKind::chute    ? Real3{5.0, 0, 0}
+                                                  : Real3{0, 0, -9.81};
+    c.add_real3(p + "gravity", g, "m/s^2", "gravity during the run");
+    if (kind_ == CellKind::chute) return;
+    c.add_real(p + "wall_pressure", kind_ == CellKind::shear_cell ? 300.0 : 200.0, "Pa",
+               "pressure Pw applied on the top wall", Range::positive());
+    c.add_real(p + "wall_velocity", kind_ == CellKind::shear_cell ? 1.5 : 4.0, "m/s",
+               "top wall velocity Vw along x", Range::non_negative());
+    c.add_real(p + "wall_mass", 0.0, "kg", "mass M of the top wall in its z motion; 0: its particles' mass",
+               Range::non_negative());
+    c.add_real(p + "wall_damping_time", 1e-3, "s",
+               "relaxation time tau of the top wall's z velocity (damping M/tau; 0: undamped)", Range::non_negative());
+  }
+
+  void check(const Config& c, const RunParameters& run) const override {
+    const std::string p = name() + ".";
+    for (const char* axis : {"length_x", "length_y"})
+      if (c.real(p + axis) < 4 * run.diameter_max)
+        throw ConfigError(c.describe(p + axis) + "the periodic cell must be at least 4 largest diameters (" +
+                          mm(4 * run.diameter_max) + ") long");
+    // Height of the packed bed (volume fraction ~0.6) against the two wall layers.
+    const double v_mean = pi / 6 * mean_diameter_cubed(run.diameter_min, run.diameter_max);
+    const double area = c.real(p + "length_x") * c.real(p + "length_y");
+    const double height = static_cast<double>(run.count) * v_mean / (0.6 * area);
+    const double walls = 2 * c.real(p + "wall_thickness") * run.mean_diameter;
+    const double need = walls + 4 * run.mean_diameter;
+    if (height < need) {
+      const auto min_count = static_cast<long long>(std::ceil(need * 0.6 * area / v_mean));
+      throw ConfigError(c.describe("particles.count") + "a " + mm(c.real(p + "length_x")) + " x " +
+                        mm(c.real(p + "length_y")) + " cell holds a bed only " + mm(height) +
+                        " tall, too thin for two wall layers of " + mm(walls / 2) +
+                        " and four free layers: need at least " + std::to_string(min_count) + " particles");
+    }
+  }
+
+  ScenarioSetup build(const Config& c, const RunParameters& run) override {
+    const std::string p = name() + ".";
+    ShearedBedSpec spec;
+    spec.count = run.count;
+    spec.length_x = c.real(p + "length_x");
+    spec.length_y = c.real(p + "length_y");
+    spec.mean_diameter = run.mean_diameter;
+    spec.diameter_min = run.diameter_min;
+    spec.diameter_max = run.diameter_max;
+    spec.settle_gravity = c.real(p + "settle_gravity");
+    spec.wall_velocity = kind_ == CellKind::chute ? 0.0 : c.real(p + "wall_velocity");
+    spec.wall_thickness = c.real(p + "wall_thickness");
+    spec.seed = run.seed;
+    spec.threads = run.settings.threads;
+    spec.timestep = run.settings.timestep;
+    spec.material = run.material;
+    const ShearedBed bed = build_sheared_bed(spec);
+
+    ScenarioSetup s;
+    s.domain = bed.domain;
+    // Head room for the floating top wall: the bed may dilate when sheared.
+    if (kind_ != CellKind::chute) s.domain.hi.z += std::max(0.5 * bed.top_z, 10 * run.diameter_max);
+    const Real3 g = c.real3(p + "gravity");
+    s.gravity = {g[0], g[1], g[2]};
+    s.particles = bed.particles;
+    if (kind_ == CellKind::chute)
+      for (ParticleInit& q : s.particles) q.velocity = {0, 0, 0};
+    return s;
+  }
+
+  void start(Simulation& sim, const Config& c) override {
+    const std::string p = name() + ".";
+    const ParticleStore& s = sim.particles();
+    double zmin = 1e308, zmax = -1e308;
+    for (std::size_t i = 0; i < s.size(); ++i) zmin = std::min(zmin, s.z[i]), zmax = std::max(zmax, s.z[i]);
+    const double mid = 0.5 * (zmin + zmax);
+    bottom_.clear(), top_.clear();
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (!s.is_free(i)) (s.z[i] < mid ? bottom_ : top_).push_back(s.id[i]);
+    std::sort(bottom_.begin(), bottom_.end());
+    std::sort(top_.begin(), top_.end());
+    area_ = sim.domain().length(0) * sim.domain().length(1);
+    if (kind_ == CellKind::chute) return;
+    pressure_ = c.real(p + "wall_pressure");
+    velocity_x_ = c.real(p + "wall_velocity");
+    mass_ = c.real(p + "wall_mass");
+    damping_time_ = c.real(p + "wall_damping_time");
+    if (mass_ == 0)
+      for (int64_t id : top_) mass_ += s.mass[sim.index_of(id)];
+  }
+
+  bool controls_each_step() const override { return kind_ != CellKind::chute; }
+
+  void after_step(Simulation& sim) override {
+    const WallSums top = sums(sim, top_), bottom = sums(sim, bottom_);
+    accumulate(top, bottom);
+    const double damping = damping_time_ > 0 ? top_vz_ / damping_time_ : 0.0;
+    top_vz_ += sim.settings().timestep * ((top.fz - pressure_ * area_) / mass_ - damping);
+    ParticleStore& s = sim.particles();
+    for (int64_t id : top_) {
+      const std::size_t i = sim.index_of(id);
+      s.vx[i] = velocity_x_;
+      s.vz[i] = top_vz_;
+    }
+  }
+
+  std::vector<std::string> series_columns() const override {
+    return {"top_pressure",  "top_shear_stress", "bottom_pressure", "bottom_shear_stress",
+            "height",        "top_velocity_z",   "mean_velocity_x", "kinetic_energy"};
+  }
+
+  std::vector<double> series_row(const Simulation& sim) override {
+    // Wall stresses: averages over the steps since the last row (instantaneous without control).
+    if (samples_ == 0) accumulate(sums(sim, top_), sums(sim, bottom_));
+    const double n = static_cast<double>(samples_);
+    const double height = sums(sim, top_).z / static_cast<double>(std::max<std::size_t>(1, top_.size())) -
+                          sums(sim, bottom_).z / static_cast<double>(std::max<std::size_t>(1, bottom_.size()));
+    const ParticleStore& s = sim.particles();
+    double vx = 0, free = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.is_free(i)) vx += s.vx[i], free += 1;
+    std::vector<double> row{acc_[0] / n, acc_[1] / n, acc_[2] / n, acc_[3] / n,
+                            height,      top_vz_,     free > 0 ? vx / free : 0, sim.kinetic_energy()};
+    acc_[0] = acc_[1] = acc_[2] = acc_[3] = 0;
+    samples_ = 0;
+    return row;
+  }
+
+  void save_state(RunState& st) const override {
+    st.set("cell.top_velocity_z", top_vz_);
+    for (int k = 0; k < 4; ++k) st.set("cell.sum." + std::to_string(k), acc_[k]);
+    st.set_int("cell.samples", samples_);
+  }
+
+  void load_state(const RunState& st) override {
+    top_vz_ = st.get("cell.top_velocity_z");
+    for (int k = 0; k < 4; ++k) acc_[k] = st.get("cell.sum." + std::to_string(k));
+    samples_ = st.get_int("cell.samples");
+  }
+
+ private:
+  static WallSums sums(const Simulation& sim, const std::vector<int64_t>& ids) {
+    WallSums w;
+    const ParticleStore& s = sim.particles();
+    for (int64_t id : ids) {
+      const std::size_t i = sim.index_of(id);
+      w.fx += s.fx[i], w.fz += s.fz[i], w.z += s.z[i];
+    }
+    return w;
+  }
+
+  // Stresses the bed exerts: compression and the drag against each wall's motion positive.
+  void accumulate(const WallSums& top, const WallSums& bottom) {
+    acc_[0] += top.fz / area_;
+    acc_[1] += -top.fx / area_;
+    acc_[2] += -bottom.fz / area_;
+    acc_[3] += bottom.fx / area_;
+    ++samples_;
+  }
+
+  CellKind kind_;
+  std::vector<int64_t> bottom_, top_;
+  double area_ = 0, pressure_ = 0, velocity_x_ = 0, mass_ = 0, damping_time_ = 0;
+  double top_vz_ = 0;
+  double acc_[4] = {0, 0, 0, 0};
+  int64_t samples_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Scenario> make_particle_wall_cell(CellKind kind) { return std::make_unique<ParticleWallCell>(kind); }
+
+}  // namespace dilatant

@@ -1,0 +1,327 @@
+#include "dilatant/scenarios/runner.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+
+#include "dilatant/engine/error.hpp"
+#include "dilatant/io/frame_writer.hpp"
+#include "dilatant/io/io_error.hpp"
+#include "dilatant/kernels/simd.hpp"
+#include "dilatant/scenarios/frame_capture.hpp"
+#include "dilatant/scenarios/progress.hpp"
+#include "dilatant/scenarios/series_file.hpp"
+
+namespace dilatant {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void request_stop(int sig) {
+  stop_signal = sig;
+  std::signal(sig, SIG_DFL);  // a second signal ends the process at once
+}
+
+struct Options {
+  std::string config_file, out;
+  std::vector<std::string> sets;
+  std::optional<int64_t> threads, seed, steps;
+  std::optional<double> duration, frame_every;
+  bool quiet = false, resume = false, overwrite = false, print_config = false;
+};
+
+struct Paths {
+  explicit Paths(std::string directory) : dir(std::move(directory)) {}
+  std::string file(const std::string& name) const { return (fs::path(dir) / name).string(); }
+  std::string frames() const { return file("frames.h5"); }
+  std::string config() const { return file("config.toml"); }
+  std::string series() const { return file("series.csv"); }
+  std::string latest() const { return file("checkpoint.latest"); }
+  std::string engine(int64_t step) const { return file("checkpoint-" + std::to_string(step) + ".engine"); }
+  std::string state(int64_t step) const { return file("checkpoint-" + std::to_string(step) + ".state"); }
+  std::string dir;
+};
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw SimulationError(tmp + ": cannot write");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw SimulationError(path + ": cannot rename into place");
+}
+
+int64_t latest_checkpoint_step(const Paths& paths) {
+  std::ifstream in(paths.latest());
+  long long step = -1;
+  if (!in || !(in >> step) || step < 0)
+    throw ConfigError(paths.latest() + ": no checkpoint to resume from (missing or corrupt)");
+  return step;
+}
+
+// Defaults, then the file (or, resuming, the stored resolved config), then --set,
+// then the dedicated flags.
+void resolve_config(Config& config, const Options& o, const Paths& paths) {
+  if (o.resume) {
+    if (!o.config_file.empty())
+      throw ConfigError("--resume continues " + paths.config() + "; do not pass --config with it");
+    config.load_file(paths.config());
+  } else if (!o.config_file.empty()) {
+    config.load_file(o.config_file);
+  }
+  for (const std::string& s : o.sets) {
+    if (o.resume && s.rfind("run.", 0) != 0)
+      throw ConfigError("--set " + s + ": a resumed run keeps its physics; only run.* keys may change");
+    config.assign(s, "--set");
+  }
+  if (o.threads) config.assign_value("run.threads", *o.threads, "--threads");
+  if (o.seed) {
+    if (o.resume) throw ConfigError("--seed: a resumed run keeps its packing; do not pass --seed with --resume");
+    config.assign_value("run.seed", *o.seed, "--seed");
+  }
+  if (o.steps) config.assign_value("run.steps", *o.steps, "--steps");
+  if (o.duration) {
+    config.assign_value("run.duration", *o.duration, "--duration");
+    config.assign_value("run.steps", int64_t{0}, "--duration");
+  }
+  if (o.frame_every) config.assign_value("run.frame_every", *o.frame_every, "--frame-every");
+}
+
+// Refuses to touch an earlier run unless asked; --overwrite removes its outputs.
+void prepare_output_dir(const Options& o, const Paths& paths) {
+  if (o.resume) {
+    if (!fs::exists(paths.frames())) throw ConfigError(paths.frames() + ": nothing to resume (no frame file)");
+    return;
+  }
+  if (fs::exists(paths.frames()) && !o.overwrite)
+    throw ConfigError(paths.frames() +
+                      ": exists; refusing to overwrite an earlier run (use --overwrite to replace it, "
+                      "or --resume to continue it)");
+  fs::create_directories(paths.dir);
+  if (o.overwrite) {
+    for (const auto& entry : fs::directory_iterator(paths.dir)) {
+      const std::string name = entry.path().filename().string();
+      const bool ours = name == "frames.h5" || name == "frames.xmf" || name == "series.csv" ||
+                        name == "config.toml" || name.rfind("checkpoint", 0) == 0;
+      if (ours) fs::remove(entry.path());
+    }
+  }
+}
+
+class Run {
+ public:
+  Run(Scenario& scenario, const Config& config, const RunParameters& params, const Paths& paths, const Options& o)
+      : scenario_(scenario), config_(config), params_(params), paths_(paths), options_(o) {}
+
+  int execute();
+
+ private:
+  std::unique_ptr<Simulation> make_simulation(const ScenarioSetup& setup) const;
+  void write_frame();
+  void write_series_row();
+  void checkpoint();
+  void advance(int64_t steps);
+
+  Scenario& scenario_;
+  const Config& config_;
+  const RunParameters& params_;
+  const Paths& paths_;
+  const Options& options_;
+  ScenarioSetup setup_;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<io::FrameWriter> frames_;
+  std::unique_ptr<SeriesFile> series_;
+  int64_t frames_written_ = 0;
+  int64_t last_checkpoint_ = -1;
+};
+
+std::unique_ptr<Simulation> Run::make_simulation(const ScenarioSetup& setup) const {
+  SimulationSettings settings = params_.settings;
+  settings.gravity = setup.gravity;
+  std::vector<Material> materials(std::max<std::size_t>(1, setup.material_count), params_.material);
+  auto sim = std::make_unique<Simulation>(setup.domain, materials, settings);
+  for (const Wall& w : setup.walls) sim->add_wall(w);
+  return sim;
+}
+
+void Run::write_frame() {
+  frames_->append(capture_frame(*sim_));
+  ++frames_written_;
+  series_->flush();
+}
+
+void Run::write_series_row() { series_->write(sim_->time(), sim_->step(), scenario_.series_row(*sim_)); }
+
+void Run::checkpoint() {
+  const int64_t step = sim_->step();
+  if (step == last_checkpoint_) return;
+  series_->flush();
+  sim_->save_checkpoint(paths_.engine(step));
+  RunState state;
+  state.set_domain(setup_.domain, setup_.gravity);
+  state.set_walls(setup_.walls);
+  state.set_int("setup.material_count", static_cast<int64_t>(setup_.material_count));
+  state.set_int("run.step", step);
+  state.set_int("run.series_bytes", series_->bytes());
+  state.set_int("run.frames", frames_written_);
+  scenario_.save_state(state);
+  state.save(paths_.state(step));
+  // The pointer file is the commit point; the previous pair is removed only after it.
+  write_text_atomically(paths_.latest(), std::to_string(step) + "\n");
+  if (last_checkpoint_ >= 0) {
+    std::remove(paths_.engine(last_checkpoint_).c_str());
+    std::remove(paths_.state(last_checkpoint_).c_str());
+  }
+  last_checkpoint_ = step;
+}
+
+void Run::advance(int64_t steps) {
+  if (!scenario_.controls_each_step()) return sim_->run(steps);
+  for (int64_t s = 0; s < steps; ++s) {
+    sim_->run(1);
+    scenario_.after_step(*sim_);
+  }
+}
+
+int Run::execute() {
+  io::RunMetadata meta;
+  meta.dilatant_version = DILATANT_VERSION;
+  meta.simd_arch = simd::arch_name();
+  meta.threads = params_.settings.threads;
+  meta.seed = static_cast<int64_t>(params_.seed);
+  meta.scenario = scenario_.name();
+  meta.config = config_.to_toml();
+
+  if (options_.resume) {
+    const int64_t step = latest_checkpoint_step(paths_);
+    const RunState state = RunState::load(paths_.state(step));
+    setup_.domain = state.domain();
+    setup_.gravity = state.gravity();
+    setup_.walls = state.walls();
+    setup_.material_count = static_cast<std::size_t>(state.get_int("setup.material_count"));
+    sim_ = make_simulation(setup_);
+    sim_->load_checkpoint(paths_.engine(step));
+    last_checkpoint_ = step;
+    frames_written_ = state.get_int("run.frames");
+    io::WriterOptions wo;
+    wo.mode = io::OpenMode::append;
+    wo.keep_frames_up_to = step;
+    frames_ = std::make_unique<io::FrameWriter>(paths_.frames(), meta, wo);
+    series_ = std::make_unique<SeriesFile>(paths_.series(), state.get_int("run.series_bytes"));
+    scenario_.start(*sim_, config_);
+    scenario_.load_state(state);
+  } else {
+    setup_ = scenario_.build(config_, params_);
+    sim_ = make_simulation(setup_);
+    for (const ParticleInit& p : setup_.particles) sim_->add_particle(p);
+    setup_.particles.clear();
+    sim_->setup();
+    meta.domain = frame_domain(setup_.domain, setup_.gravity, params_.material.density, params_.mean_diameter);
+    frames_ = std::make_unique<io::FrameWriter>(paths_.frames(), meta);
+    series_ = std::make_unique<SeriesFile>(paths_.series(), scenario_.series_columns());
+    scenario_.start(*sim_, config_);
+    write_series_row();
+    write_frame();
+  }
+  write_text_atomically(paths_.config(), config_.to_toml());
+
+  const bool show = !options_.quiet && ::isatty(STDERR_FILENO);
+  Progress progress(show, sim_->step(), params_.end_step, params_.settings.timestep, sim_->particles().size());
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  auto next_multiple = [](int64_t step, int64_t every) { return (step / every + 1) * every; };
+  while (sim_->step() < params_.end_step) {
+    const int64_t step = sim_->step();
+    // A stop request is acted on at the next frame (or the end): frame, checkpoint, exit.
+    const int64_t target = std::min({next_multiple(step, params_.series_steps),
+                                     next_multiple(step, params_.frame_steps), params_.end_step});
+    advance(target - step);
+    if (sim_->step() % params_.series_steps == 0) write_series_row();
+    if (sim_->step() % params_.frame_steps == 0) {
+      write_frame();
+      if (frames_written_ % params_.checkpoint_every == 0 || stop_signal != 0) checkpoint();
+      if (stop_signal != 0) break;
+    }
+    progress.update(sim_->step());
+  }
+  progress.finish(sim_->step());
+  checkpoint();
+  series_->flush();
+  if (stop_signal != 0) {
+    std::fprintf(stderr, "%s: stopped by signal %d at step %lld; continue with --resume --out %s\n",
+                 scenario_.name().c_str(), static_cast<int>(stop_signal), static_cast<long long>(sim_->step()),
+                 paths_.dir.c_str());
+    return 128 + stop_signal;
+  }
+  scenario_.finish(*sim_, config_, paths_.dir);
+  if (!options_.quiet)
+    std::printf("%s: %lld steps, %lld frames in %s\n", scenario_.name().c_str(),
+                static_cast<long long>(sim_->step()), static_cast<long long>(frames_written_), paths_.dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int run_scenario_main(int argc, char** argv, Scenario& scenario) {
+  const std::string program = "dilatant-" + [&] {
+    std::string n = scenario.name();
+    std::replace(n.begin(), n.end(), '_', '-');
+    return n;
+  }();
+  CLI::App app{program + ": the " + scenario.name() + " geometry of the study (docs/scenarios.md)"};
+  Options o;
+  o.out = scenario.name() + "-run";
+  app.add_option("--config", o.config_file, "TOML input (SI units; see --print-config for every key)");
+  app.add_option("--set", o.sets, "override one key: --set section.key=value (repeatable)");
+  app.add_option("--out", o.out, "output directory")->capture_default_str();
+  app.add_option("--threads", o.threads, "worker threads (run.threads)");
+  app.add_option("--seed", o.seed, "random seed (run.seed)");
+  auto* duration = app.add_option("--duration", o.duration, "simulated time to run in total [s] (run.duration)");
+  app.add_option("--steps", o.steps, "steps to run in total (run.steps)")->excludes(duration);
+  app.add_option("--frame-every", o.frame_every, "simulated time between frames [s] (run.frame_every)");
+  app.add_flag("--quiet", o.quiet, "no progress or summary output");
+  auto* resume = app.add_flag("--resume", o.resume, "continue the run in --out from its last checkpoint");
+  app.add_flag("--overwrite", o.overwrite, "replace an earlier run's outputs in --out")->excludes(resume);
+  app.add_flag("--print-config", o.print_config, "print the resolved configuration and exit");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const Paths paths(o.out);
+    Config config;
+    add_common_keys(config);
+    scenario.add_keys(config);
+    resolve_config(config, o, paths);
+    const RunParameters params = derive_run_parameters(config);
+    scenario.check(config, params);
+    if (o.print_config) {
+      std::fputs(config.to_toml().c_str(), stdout);
+      return 0;
+    }
+    prepare_output_dir(o, paths);
+    Run run(scenario, config, params, paths, o);
+    return run.execute();
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
+  } catch (const SimulationError& e) {
+    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
+  } catch (const io::IoError& e) {
+    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
+  } catch (const fs::filesystem_error& e) {
+    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
+  }
+  return 1;
+}
+
+}  // namespace dilatant
