@@ -23,6 +23,19 @@ double effective_mass(const ParticleStore& p, std::size_t a, std::size_t b) {
 
 constexpr std::size_t slot_chunk = 4096;
 
+// Working space of one force task: the compacted contacts and their results. Reused
+// by whichever thread runs the next task (its contents never outlive a task), so it
+// stays in cache; the results do not depend on which thread ran what.
+struct TaskScratch {
+  AlignedVector<int32_t> slot, i, j, separated;
+  AlignedVector<double> res[9];
+  void reserve(std::size_t n) {
+    if (slot.size() >= n) return;
+    for (auto* v : {&slot, &i, &j, &separated}) v->resize(n);
+    for (auto& v : res) v.resize(n);
+  }
+};
+
 }  // namespace
 
 void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const std::vector<MaterialPair>& materials,
@@ -32,8 +45,6 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const s
   const std::size_t n = nl.pair_count();
   for (auto* v : {&friction_, &shear_x_, &shear_y_, &shear_z_}) v->assign(n, 0.0);
   j_side_.assign(n, JSide{});
-  for (auto& v : res_) v.resize(n);
-  for (auto* v : {&touching_slot_, &touching_i_, &touching_j_, &separated_}) v->resize(n);
   flag_.assign(n, 0);
 
   with_contact_law(s.model, [&](auto law) {
@@ -95,21 +106,22 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
       const std::size_t pa = nl.task_start[task], pb = nl.task_start[task + 1];
       const auto sa = static_cast<std::size_t>(nl.row_start[pa]);
       const auto sb = static_cast<std::size_t>(nl.row_start[pb]);
-      const TouchingList t{touching_slot_.data() + sa, touching_i_.data() + sa, touching_j_.data() + sa};
+      thread_local TaskScratch w;
+      w.reserve(sb - sa);
+      const TouchingList t{w.slot.data(), w.i.data(), w.j.data()};
       std::size_t separated = 0;
       const std::size_t count =
           s.use_simd ? find_touching<true>(pv, box, nl.i.data(), nl.j.data(), sa, sb, flag_.data(), t,
-                                           separated_.data() + sa, separated)
+                                           w.separated.data(), separated)
                      : find_touching<false>(pv, box, nl.i.data(), nl.j.data(), sa, sb, flag_.data(), t,
-                                            separated_.data() + sa, separated);
+                                            w.separated.data(), separated);
       for (std::size_t q = 0; q < separated; ++q) {
-        const auto k = static_cast<std::size_t>(separated_[sa + q]);
+        const auto k = static_cast<std::size_t>(w.separated[q]);
         j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = JSide{};
         if (zero_separated && update_history) shear_x_[k] = shear_y_[k] = shear_z_[k] = 0;
       }
-      const ContactResults r{res_[0].data() + sa, res_[1].data() + sa, res_[2].data() + sa,
-                             res_[3].data() + sa, res_[4].data() + sa, res_[5].data() + sa,
-                             res_[6].data() + sa, res_[7].data() + sa, res_[8].data() + sa};
+      const ContactResults r{w.res[0].data(), w.res[1].data(), w.res[2].data(), w.res[3].data(), w.res[4].data(),
+                             w.res[5].data(), w.res[6].data(), w.res[7].data(), w.res[8].data()};
       if (s.use_simd)
         touching_pair_forces<Law, true>(s.contact, pv, box, sv, t, count, r, s.timestep, update_history);
       else
@@ -139,9 +151,6 @@ void PairContacts::load(BinaryReader& r) {
   for (auto& c : constants_) r.array(c);
   r.array(friction_), r.array(shear_x_), r.array(shear_y_), r.array(shear_z_), r.array(flag_);
   r.array(j_side_);
-  const std::size_t n = flag_.size();
-  for (auto& v : res_) v.resize(n);
-  for (auto* v : {&touching_slot_, &touching_i_, &touching_j_, &separated_}) v->resize(n);
 }
 
 }  // namespace dilatant

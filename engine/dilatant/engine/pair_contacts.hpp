@@ -85,9 +85,6 @@ class PairContacts {
     double force[3], torque[3];
   };
   AlignedVector<JSide> j_side_;
-  // Scratch, laid out by slot range so each force task has its own part.
-  AlignedVector<int32_t> touching_slot_, touching_i_, touching_j_, separated_;
-  AlignedVector<double> res_[9];
 };
 
 }  // namespace dilatant
