@@ -124,13 +124,30 @@ TEST(FrameErrors, KilledWriterLeavesCompletedFramesReadable) {
   for (int attempt = 0; attempt < 4; ++attempt) {
     ScratchDir dir;
     const std::string path = dir.file("frames.h5");
+    // The child says when its first frame is complete, so a loaded machine cannot
+    // make the kill land before any frame exists; the kill then comes at a
+    // different moment of a later frame on each attempt.
+    int ready[2];
+    ASSERT_EQ(pipe(ready), 0);
     const pid_t child = fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
+      close(ready[0]);
       FrameWriter writer(path, sample_metadata());
-      for (std::int64_t step = 0;; ++step) writer.append(sample_frame(step, 20000, 30000, 10));
+      for (std::int64_t step = 0;; ++step) {
+        writer.append(sample_frame(step, 20000, 30000, 10));
+        if (step == 0) {
+          const char one = 1;
+          if (write(ready[1], &one, 1) != 1) _exit(1);
+          close(ready[1]);
+        }
+      }
     }
-    usleep(static_cast<useconds_t>(150000 + 70000 * attempt));
+    close(ready[1]);
+    char byte = 0;
+    ASSERT_EQ(read(ready[0], &byte, 1), 1) << "writer died before its first frame";
+    close(ready[0]);
+    usleep(static_cast<useconds_t>(20000 + 37000 * attempt));
     kill(child, SIGKILL);
     waitpid(child, nullptr, 0);
     FrameReader reader(path);
