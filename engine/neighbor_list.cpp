@@ -70,6 +70,18 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
       task_start.push_back(a + 1);
   if (task_start.back() != n) task_start.push_back(n);
 
+  // Columns are in slot order, i.e. by increasing i: the pairs whose i lies in an
+  // earlier task than n come first.
+  column_remote_end.resize(n);
+  for (std::size_t t = 0; t + 1 < task_start.size(); ++t) {
+    const int64_t first_slot = row_start[task_start[t]];
+    for (std::size_t a = task_start[t]; a < task_start[t + 1]; ++a) {
+      int64_t m = column_start[a];
+      while (m < column_start[a + 1] && column_slots[static_cast<std::size_t>(m)] < first_slot) ++m;
+      column_remote_end[a] = m;
+    }
+  }
+
   x0_.assign(p.x.begin(), p.x.end());
   y0_.assign(p.y.begin(), p.y.end());
   z0_.assign(p.z.begin(), p.z.end());
@@ -94,13 +106,13 @@ bool NeighborList::moved_beyond_half_skin(const ParticleStore& p, std::size_t be
 namespace dilatant {
 
 void NeighborList::save(BinaryWriter& w) const {
-  w.array(i), w.array(j), w.array(row_start), w.array(column_start), w.array(column_slots), w.array(column_of_slot), w.array(task_start);
+  w.array(i), w.array(j), w.array(row_start), w.array(column_start), w.array(column_slots), w.array(column_of_slot), w.array(column_remote_end), w.array(task_start);
   w.array(x0_), w.array(y0_), w.array(z0_);
   w.value(skin_), w.value(builds_);
 }
 
 void NeighborList::load(BinaryReader& r) {
-  r.array(i), r.array(j), r.array(row_start), r.array(column_start), r.array(column_slots), r.array(column_of_slot), r.array(task_start);
+  r.array(i), r.array(j), r.array(row_start), r.array(column_start), r.array(column_slots), r.array(column_of_slot), r.array(column_remote_end), r.array(task_start);
   r.array(x0_), r.array(y0_), r.array(z0_);
   r.value(skin_), r.value(builds_);
 }

@@ -43,7 +43,7 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const s
                          const std::vector<CarriedHistory>& carried, const std::vector<int64_t>& index_of_id,
                          Scheduler& sched) {
   const std::size_t n = nl.pair_count();
-  for (auto* v : {&friction_, &shear_x_, &shear_y_, &shear_z_}) v->assign(n, 0.0);
+  for (auto* v : {&friction_, &shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) v->assign(n, 0.0);
   j_side_.assign(n, JSide{});
   flag_.assign(n, 0);
 
@@ -127,15 +127,23 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
       else
         touching_pair_forces<Law, false>(s.contact, pv, box, sv, t, count, r, s.timestep, update_history);
 
-      // Contacts as i, in slot order; particles of this task only.
+      // Sums onto this task's particles, in slot order; a j beyond the task is
+      // left for add_remote_as_j.
       for (std::size_t n = pa; n < pb; ++n) p.fx[n] = p.fy[n] = p.fz[n] = p.tx[n] = p.ty[n] = p.tz[n] = 0;
       for (std::size_t c = 0; c < count; ++c) {
         const auto i = static_cast<std::size_t>(t.i[c]);
+        const auto j = static_cast<std::size_t>(t.j[c]);
         const auto k = static_cast<std::size_t>(t.slot[c]);
         p.fx[i] += r.fx[c], p.fy[i] += r.fy[c], p.fz[i] += r.fz[c];
         p.tx[i] += r.tix[c], p.ty[i] += r.tiy[c], p.tz[i] += r.tiz[c];
-        j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {{-r.fx[c], -r.fy[c], -r.fz[c]},
-                                                                   {r.tjx[c], r.tjy[c], r.tjz[c]}};
+        force_x_[k] = r.fx[c], force_y_[k] = r.fy[c], force_z_[k] = r.fz[c];
+        if (j < pb) {
+          p.fx[j] -= r.fx[c], p.fy[j] -= r.fy[c], p.fz[j] -= r.fz[c];
+          p.tx[j] += r.tjx[c], p.ty[j] += r.tjy[c], p.tz[j] += r.tjz[c];
+        } else {
+          j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {{-r.fx[c], -r.fy[c], -r.fz[c]},
+                                                                     {r.tjx[c], r.tjy[c], r.tjz[c]}};
+        }
       }
     });
   });
@@ -144,13 +152,13 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
 void PairContacts::save(BinaryWriter& w) const {
   for (const auto& c : constants_) w.array(c);
   w.array(friction_), w.array(shear_x_), w.array(shear_y_), w.array(shear_z_), w.array(flag_);
-  w.array(j_side_);
+  w.array(force_x_), w.array(force_y_), w.array(force_z_), w.array(j_side_);
 }
 
 void PairContacts::load(BinaryReader& r) {
   for (auto& c : constants_) r.array(c);
   r.array(friction_), r.array(shear_x_), r.array(shear_y_), r.array(shear_z_), r.array(flag_);
-  r.array(j_side_);
+  r.array(force_x_), r.array(force_y_), r.array(force_z_), r.array(j_side_);
 }
 
 }  // namespace dilatant

@@ -118,7 +118,7 @@ void Simulation::compute_forces(bool update_history, bool final_kick) {
   scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {
       Vec3d f = store_.force(n), t = store_.torque(n);
-      pairs_.add_as_j(neighbors_, n, f, t);
+      pairs_.add_remote_as_j(neighbors_, n, f, t);
       if (store_.is_free(n)) {
         const double m = store_.mass[n];
         f.x += m * g.x, f.y += m * g.y, f.z += m * g.z;
@@ -198,7 +198,7 @@ std::vector<PairContactRecord> Simulation::pair_contact_records() const {
     if (!pairs_.touching(k)) continue;
     const auto a = static_cast<std::size_t>(neighbors_.i[k]);
     const auto b = static_cast<std::size_t>(neighbors_.j[k]);
-    out.push_back({store_.id[a], store_.id[b], pairs_.force(k, neighbors_),
+    out.push_back({store_.id[a], store_.id[b], pairs_.force(k),
                    domain_.minimum_image(store_.position(a), store_.position(b))});
   }
   return out;

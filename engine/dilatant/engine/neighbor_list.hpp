@@ -35,14 +35,17 @@ class NeighborList {
   std::size_t pair_count() const { return i.size(); }
   std::size_t builds() const { return builds_; }
 
-  /// Pair slots per force task, about; tasks are whole rows (see task_start).
-  static constexpr std::size_t task_slots = 2048;
+  /// Pair slots per force task, about; tasks are whole rows (see task_start). Large
+  /// enough that most pairs have both particles in one task (see column_remote_end).
+  static constexpr std::size_t task_slots = 4096;
 
   AlignedVector<int32_t> i, j;       // slot k pairs particles i[k] < j[k]
   std::vector<int64_t> row_start;    // slots of particle n as i: [row_start[n], row_start[n+1])
   std::vector<int64_t> column_start; // slots of particle n as j: column_slots[column_start[n] ...]
   std::vector<int32_t> column_slots;
   std::vector<int32_t> column_of_slot;  // where slot k stands in column_slots
+  std::vector<int64_t> column_remote_end;  // column entries of n from earlier tasks:
+                                           // [column_start[n], column_remote_end[n])
   std::vector<std::size_t> task_start;  // particle ranges [task_start[t], task_start[t+1]) of
                                         // about task_slots slots each; fixed by the list alone
 

@@ -42,8 +42,9 @@ class PairContacts {
              int material_count, const PairForceSettings& s, const std::vector<CarriedHistory>& carried,
              const std::vector<int64_t>& index_of_id, Scheduler& sched);
 
-  /// Evaluates every touching pair and writes each particle's sum over its
-  /// contacts as i into p.f and p.t (overwriting them).
+  /// Evaluates every touching pair. Each particle's contacts with partners in its
+  /// own task are summed into p.f and p.t (overwritten first), in slot order; what a
+  /// particle receives from pairs of earlier tasks waits for add_remote_as_j.
   void compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box, const PairForceSettings& s,
                bool update_history, Scheduler& sched);
 
@@ -51,11 +52,11 @@ class PairContacts {
   void save(BinaryWriter& w) const;
   void load(BinaryReader& r);
 
-  /// Adds to force/torque the contributions of particle n's contacts as j, in
-  /// column order: one contiguous run of entries, zero for pairs not touching.
-  void add_as_j(const NeighborList& nl, std::size_t n, Vec3d& force, Vec3d& torque) const {
+  /// Adds to force/torque what particle n receives as j from pairs of earlier
+  /// tasks, in column order: one contiguous run, zero for pairs not touching.
+  void add_remote_as_j(const NeighborList& nl, std::size_t n, Vec3d& force, Vec3d& torque) const {
     Vec3d f = force, t = torque;
-    const auto end = static_cast<std::size_t>(nl.column_start[n + 1]);
+    const auto end = static_cast<std::size_t>(nl.column_remote_end[n]);
     for (auto m = static_cast<std::size_t>(nl.column_start[n]); m < end; ++m) {
       const JSide& c = j_side_[m];
       f.x += c.force[0], f.y += c.force[1], f.z += c.force[2];
@@ -67,10 +68,7 @@ class PairContacts {
   std::size_t size() const { return flag_.size(); }
   bool touching(std::size_t k) const { return flag_[k] != 0; }
   /// Force on i of a touching slot (N).
-  Vec3d force(std::size_t k, const NeighborList& nl) const {
-    const JSide& c = j_side_[static_cast<std::size_t>(nl.column_of_slot[k])];
-    return {-c.force[0], -c.force[1], -c.force[2]};
-  }
+  Vec3d force(std::size_t k) const { return {force_x_[k], force_y_[k], force_z_[k]}; }
   Vec3d shear(std::size_t k) const { return {shear_x_[k], shear_y_[k], shear_z_[k]}; }
 
  private:
@@ -79,8 +77,9 @@ class PairContacts {
   AlignedVector<double> friction_;
   AlignedVector<double> shear_x_, shear_y_, shear_z_;
   AlignedVector<uint8_t> flag_;
-  // What particle j receives from each slot, in the neighbour list's column order
-  // so that a particle's entries are contiguous; zero while the pair does not touch.
+  AlignedVector<double> force_x_, force_y_, force_z_;  // on i, while touching (for output)
+  // What particle j receives from pairs of earlier tasks, in the neighbour list's
+  // column order so that a particle's entries are contiguous; zero while not touching.
   struct JSide {
     double force[3], torque[3];
   };
