@@ -39,7 +39,11 @@ void add_common_keys(Config& c) {
 
   c.add_text("contact.model", "hooke", "normal contact law", {"hooke", "hertz"});
   c.add_real("contact.characteristic_velocity", 1.0, "m/s",
-             "characteristic velocity of the Hookean stiffness (and of the Hertz contact-time check)",
+             "characteristic velocity of the Hookean stiffness",
+             Range::positive());
+  c.add_real("contact.impact_velocity", 0.5, "m/s",
+             "impact speed at which the Hertz contact duration is checked against the timestep "
+             "(neighbours in dense flow collide far slower)",
              Range::positive());
   c.add_bool("contact.tangential_damping", false, "tangential damping (LIGGGHTS tangential_damping)");
   c.add_bool("contact.limit_force", false, "clip the normal force at zero (LIGGGHTS limitForce)");
@@ -56,7 +60,8 @@ double mean_diameter_cubed(double a, double b) {
   return (b * b * b * b - a * a * a * a) / (4 * (b - a));
 }
 
-double contact_duration(const Material& m, const ContactSettings& s, ContactModel model, double d) {
+double contact_duration(const Material& m, const ContactSettings& s, ContactModel model, double d,
+                        double impact_velocity) {
   const double r = 0.5 * d;
   const double reff = 0.5 * r;
   const double meff = 0.5 * m.density * 4.0 / 3.0 * pi * r * r * r;
@@ -68,7 +73,7 @@ double contact_duration(const Material& m, const ContactSettings& s, ContactMode
     return pi / (omega0 * std::sqrt(1 - zeta * zeta));
   }
   // Elastic Hertz impact at speed v: t_c = 2.868 (m*^2 / (R* Y*^2 v))^(1/5).
-  const double y = pair.effective_youngs, v = s.characteristic_velocity;
+  const double y = pair.effective_youngs, v = impact_velocity;
   return 2.868 * std::pow(meff * meff / (reff * y * y * v), 0.2);
 }
 
@@ -98,7 +103,8 @@ RunParameters derive_run_parameters(const Config& c) {
   p.count = static_cast<std::size_t>(c.integer("particles.count"));
   p.seed = static_cast<uint64_t>(c.integer("run.seed"));
 
-  p.contact_duration = contact_duration(p.material, s.contact, s.model, p.diameter_min);
+  p.contact_duration =
+      contact_duration(p.material, s.contact, s.model, p.diameter_min, c.real("contact.impact_velocity"));
   if (s.timestep > 0.1 * p.contact_duration)
     throw ConfigError(c.describe("numerics.timestep") + "above a tenth of the shortest contact duration (t_c = " +
                       fmt4(p.contact_duration * 1e6) + " us for two particles of " +

@@ -75,6 +75,7 @@ int64_t latest_checkpoint_step(const Paths& paths) {
 // then the dedicated flags.
 void resolve_config(Config& config, const Options& o, const Paths& paths) {
   if (o.resume) {
+    if (!fs::exists(paths.config())) throw ConfigError(paths.dir + ": nothing to resume (no config.toml there)");
     if (!o.config_file.empty())
       throw ConfigError("--resume continues " + paths.config() + "; do not pass --config with it");
     config.load_file(paths.config());
@@ -196,6 +197,9 @@ void Run::advance(int64_t steps) {
 }
 
 int Run::execute() {
+  // From here on a stop request ends the run at the next frame, with a checkpoint.
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   io::RunMetadata meta;
   meta.dilatant_version = DILATANT_VERSION;
   meta.simd_arch = simd::arch_name();
@@ -239,8 +243,6 @@ int Run::execute() {
 
   const bool show = !options_.quiet && ::isatty(STDERR_FILENO);
   Progress progress(show, sim_->step(), params_.end_step, params_.settings.timestep, sim_->particles().size());
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
   auto next_multiple = [](int64_t step, int64_t every) { return (step / every + 1) * every; };
   while (sim_->step() < params_.end_step) {
     const int64_t step = sim_->step();

@@ -30,8 +30,9 @@ struct RunParameters {
 RunParameters derive_run_parameters(const Config& config);
 
 /// Duration of a head-on contact of two particles of diameter d: Hooke from its
-/// constants (damped oscillator), Hertz for an impact at the characteristic velocity.
-double contact_duration(const Material& m, const ContactSettings& s, ContactModel model, double diameter);
+/// constants (damped oscillator), Hertz for an elastic impact at `impact_velocity`.
+double contact_duration(const Material& m, const ContactSettings& s, ContactModel model, double diameter,
+                        double impact_velocity);
 
 /// Mean of d^3 for diameters uniform in [a, b]: the mean particle volume is pi/6 of it.
 double mean_diameter_cubed(double a, double b);
