@@ -19,3 +19,4 @@ gtest_discover_tests(liggghts_agreement_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(io)
 add_subdirectory(analysis)
+add_subdirectory(scenarios)

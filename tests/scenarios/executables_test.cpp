@@ -1,0 +1,161 @@
+// Each executable end to end on a tiny case: it runs, writes frames the analysis
+// reads, and its geometry behaves (wall pressure, hopper count, dump round trip).
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "dilatant/io/frame_reader.hpp"
+#include "scenario_test_support.hpp"
+
+namespace dilatant::test {
+namespace {
+
+// Column `name` of series.csv, row by row.
+std::vector<double> series_column(const std::string& path, const std::string& name, std::vector<double>* time) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::size_t col = 0, k = 0;
+  bool found = false;
+  std::istringstream header(line);
+  for (std::string h; std::getline(header, h, ','); ++k)
+    if (h == name) col = k, found = true;
+  EXPECT_TRUE(found) << name << " not in " << line;
+  std::vector<double> out;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string v;
+    for (std::size_t c = 0; std::getline(row, v, ','); ++c) {
+      if (c == 0 && time) time->push_back(std::stod(v));
+      if (c == col) out.push_back(std::stod(v));
+    }
+  }
+  return out;
+}
+
+// The frame file is complete and holds what the analysis stage needs.
+void expect_valid_frames(const std::string& path, const std::string& scenario, std::size_t particles,
+                         std::size_t frames) {
+  const io::FrameReader r(path);
+  EXPECT_EQ(r.metadata().scenario, scenario);
+  EXPECT_NE(r.metadata().config.find("[material]"), std::string::npos);
+  EXPECT_EQ(r.metadata().domain.density, 2500);
+  EXPECT_EQ(r.metadata().domain.mean_diameter, 0.8e-3);
+  ASSERT_EQ(r.steps().size(), frames);
+  const io::Frame f = r.read(r.steps().back());
+  EXPECT_EQ(f.particle_count(), particles);
+  EXPECT_GT(f.contact_count(), 0u);
+  for (std::size_t k = 1; k < f.id.size(); ++k) ASSERT_LT(f.id[k - 1], f.id[k]);  // id order
+}
+
+TEST(Executables, ShearCellSmokeAndWallPressureSettlesToPw) {
+  ScratchDir dir;
+  // 60 ms of a 4 x 4 mm cell of 500 particles: the top wall finds its height within
+  // about 10 ms (damping time 1 ms). The wall pressure fluctuates by tens of per cent
+  // from one 2 ms window to the next (some 25 particles touch the wall), so its mean
+  // over the last 40 ms is compared with Pw to 10 %.
+  const Result r = run(dir, "dilatant-shear-cell",
+                       "--out " + (dir / "out") +
+                           " --set particles.count=500 --set shear_cell.length_x=4e-3 --set shear_cell.length_y=4e-3"
+                           " --duration 0.06 --frame-every 0.01 --set run.series_every=0.002 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_valid_frames(dir / "out/frames.h5", "shear_cell", 500, 7);
+  std::vector<double> t;
+  const std::vector<double> p = series_column(dir / "out/series.csv", "top_pressure", &t);
+  double sum = 0, n = 0;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    if (t[k] > 0.02 + 1e-9) sum += p[k], n += 1;
+  ASSERT_GT(n, 10);
+  EXPECT_NEAR(sum / n, 300.0, 30.0);
+}
+
+TEST(Executables, ShearCellGravityHertzSmoke) {
+  ScratchDir dir;
+  const Result r = run(dir, "dilatant-shear-cell-gravity",
+                       "--out " + (dir / "out") + " " + small_cell("shear_cell_gravity") +
+                           " --set contact.model=hertz --steps 2000 --frame-every 0.001");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_valid_frames(dir / "out/frames.h5", "shear_cell_gravity", 400, 3);
+  EXPECT_NE(io::FrameReader(dir / "out/frames.h5").metadata().config.find("model = 'hertz'"), std::string::npos);
+}
+
+TEST(Executables, ChuteSmokeFlowsAlongGravity) {
+  ScratchDir dir;
+  const Result r = run(dir, "dilatant-chute",
+                       "--out " + (dir / "out") + " " + small_cell("chute") + " --steps 3000 --frame-every 0.001");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_valid_frames(dir / "out/frames.h5", "chute", 400, 4);
+  const std::vector<double> vx = series_column(dir / "out/series.csv", "mean_velocity_x", nullptr);
+  ASSERT_FALSE(vx.empty());
+  EXPECT_GT(vx.back(), 0.0);  // gravity +x accelerates the bed between the fixed walls
+}
+
+TEST(Executables, HopperKeepsItsParticlesWhileDischarging) {
+  ScratchDir dir;
+  const Result r = run(dir, "dilatant-hopper",
+                       "--out " + (dir / "out") +
+                           " --set particles.count=300 --set hopper.wall_height=0.03 --set hopper.depth=4e-3"
+                           " --duration 0.03 --frame-every 0.005 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_valid_frames(dir / "out/frames.h5", "hopper", 300, 7);
+  const io::FrameReader frames(dir / "out/frames.h5");
+  for (int64_t step : frames.steps()) EXPECT_EQ(frames.read(step).particle_count(), 300u);
+  const std::vector<double> count = series_column(dir / "out/series.csv", "particles", nullptr);
+  const std::vector<double> rate = series_column(dir / "out/series.csv", "discharge_rate", nullptr);
+  for (double c : count) EXPECT_EQ(c, 300.0);
+  double discharged = 0;
+  for (double q : rate) discharged += q * 1e-3;  // kg per 1 ms row
+  EXPECT_GT(discharged, 0.0);
+}
+
+TEST(Executables, BoxDumpImportThenExportIsExact) {
+  ScratchDir dir;
+  const Result a = run(dir, "dilatant-box",
+                       "--out " + (dir / "a") + " --set particles.count=200 --set 'box.hi=[0.005,0.005,0.01]'" +
+                           " --duration 0.03 --frame-every 0.01 --quiet");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  expect_valid_frames(dir / "a/frames.h5", "box", 200, 4);  // the particles have landed: contacts
+  const Result b =
+      run(dir, "dilatant-box", "--out " + (dir / "b") + " --set box.import=" + (dir / "a/final.dump") + " --duration 0 --quiet");
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string in = read_text(dir / "a/final.dump"), out = read_text(dir / "b/final.dump");
+  EXPECT_GT(in.size(), 1000u);
+  EXPECT_EQ(in, out);
+}
+
+TEST(Executables, ConfigErrorsExitNonZeroWithTheirMessage) {
+  ScratchDir dir;
+  const Result bad = run(dir, "dilatant-shear-cell", "--out " + (dir / "out") + " --set material.restitution=0");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.err,
+            "dilatant-shear-cell: --set: key 'material.restitution' = 0.0: coefficient of restitution must be "
+            "(0.0, 1.0]\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));  // nothing written
+  std::ofstream(dir / "in.toml") << "[hopper]\noutlet_width = 0.002\n";
+  const Result file = run(dir, "dilatant-hopper", "--config " + (dir / "in.toml") + " --out " + (dir / "out"));
+  EXPECT_EQ(file.exit_code, 1);
+  EXPECT_NE(file.err.find(dir / "in.toml" + ": key 'hopper.outlet_width' = 0.002: must be at least 5 mean diameters"),
+            std::string::npos)
+      << file.err;
+}
+
+TEST(Executables, ResolvedConfigRoundTripsThroughTheCommandLine) {
+  ScratchDir dir;
+  const Result r = run(dir, "dilatant-box",
+                       "--out " + (dir / "a") + " --set particles.count=50 --set material.friction=0.25 --duration 0.001 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string resolved = read_text(dir / "a/config.toml");
+  EXPECT_EQ(resolved, io::FrameReader(dir / "a/frames.h5").metadata().config);
+  const std::string again = dir / "again.toml";
+  const std::string cmd = std::string(DILATANT_BIN_DIR) + "/dilatant-box --print-config --config " +
+                          (dir / "a/config.toml") + " > " + again;
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(read_text(again), resolved);
+}
+
+}  // namespace
+}  // namespace dilatant::test

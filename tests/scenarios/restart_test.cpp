@@ -1,0 +1,109 @@
+// Checkpoint and restart: N steps + resume to 2N gives the same frame datasets and
+// time series as 2N steps in one go; an interrupted run (SIGTERM) resumes exactly;
+// an earlier run is never overwritten unless asked.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "dilatant/io/frame_reader.hpp"
+#include "scenario_test_support.hpp"
+
+namespace dilatant::test {
+namespace {
+
+void expect_same_frames(const std::string& a_path, const std::string& b_path) {
+  const io::FrameReader a(a_path), b(b_path);
+  ASSERT_EQ(a.steps(), b.steps());
+  for (int64_t step : a.steps()) {
+    const io::Frame x = a.read(step), y = b.read(step);
+    EXPECT_EQ(x.time, y.time);
+    EXPECT_EQ(x.id, y.id);
+    EXPECT_EQ(x.position, y.position) << "step " << step;
+    EXPECT_EQ(x.velocity, y.velocity) << "step " << step;
+    EXPECT_EQ(x.angular_velocity, y.angular_velocity) << "step " << step;
+    EXPECT_EQ(x.radius, y.radius);
+    EXPECT_EQ(x.mass, y.mass);
+    EXPECT_EQ(x.group, y.group);
+    EXPECT_EQ(x.contact_ids, y.contact_ids) << "step " << step;
+    EXPECT_EQ(x.contact_force, y.contact_force) << "step " << step;
+    EXPECT_EQ(x.contact_branch, y.contact_branch) << "step " << step;
+    EXPECT_EQ(x.wall_contact_id, y.wall_contact_id);
+    EXPECT_EQ(x.wall_contact_force, y.wall_contact_force);
+    EXPECT_EQ(x.wall_contact_point, y.wall_contact_point);
+  }
+}
+
+const std::string cell_args =
+    std::string(" ") + small_cell("shear_cell") + " --frame-every 0.001 --set run.checkpoint_every=2";
+
+TEST(Restart, ResumedShearCellIsBitwiseTheUninterruptedRun) {
+  ScratchDir dir;
+  ASSERT_EQ(run(dir, "dilatant-shear-cell", "--out " + (dir / "a") + cell_args + " --steps 6000").exit_code, 0);
+  ASSERT_EQ(run(dir, "dilatant-shear-cell", "--out " + (dir / "b") + cell_args + " --steps 3000").exit_code, 0);
+  const Result r = run(dir, "dilatant-shear-cell", "--out " + (dir / "b") + " --resume --steps 6000 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_frames(dir / "a/frames.h5", dir / "b/frames.h5");
+  EXPECT_EQ(read_text(dir / "a/series.csv"), read_text(dir / "b/series.csv"));
+}
+
+TEST(Restart, HopperFramesAfterTheCheckpointAreRewrittenExactly) {
+  ScratchDir dir;
+  const std::string args =
+      " --set particles.count=300 --set hopper.wall_height=0.03 --set hopper.depth=4e-3 --frame-every 0.001"
+      " --set run.checkpoint_every=3 --quiet";
+  ASSERT_EQ(run(dir, "dilatant-hopper", "--out " + (dir / "a") + args + " --steps 8000").exit_code, 0);
+  ASSERT_EQ(run(dir, "dilatant-hopper", "--out " + (dir / "b") + args + " --steps 8000").exit_code, 0);
+  // Pretend b was killed after step 8000's frames but its last checkpoint was at
+  // step 6000: point checkpoint.latest back (its files are kept for this test).
+  ASSERT_EQ(run(dir, "dilatant-hopper", "--out " + (dir / "c") + args + " --steps 6000").exit_code, 0);
+  for (const char* f : {"checkpoint-6000.engine", "checkpoint-6000.state", "checkpoint.latest"})
+    std::filesystem::copy_file(dir / (std::string("c/") + f), dir / (std::string("b/") + f),
+                               std::filesystem::copy_options::overwrite_existing);
+  const Result r = run(dir, "dilatant-hopper", "--out " + (dir / "b") + " --resume --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_frames(dir / "a/frames.h5", dir / "b/frames.h5");
+  EXPECT_EQ(read_text(dir / "a/series.csv"), read_text(dir / "b/series.csv"));
+}
+
+TEST(Restart, SigtermWritesTheFrameAndACheckpointThenResumesExactly) {
+  ScratchDir dir;
+  const std::string args = " " + std::string(small_cell("shear_cell")) + " --frame-every 0.002 --steps 40000";
+  ASSERT_EQ(run(dir, "dilatant-shear-cell", "--out " + (dir / "a") + args).exit_code, 0);
+  // SIGTERM after 2 s, inside the ~4 s run (a signal during the packing is acted on
+  // at the first frame after it).
+  const Result stopped = run_command(dir, "/usr/bin/timeout --preserve-status -s TERM 2 " +
+                                              program_path("dilatant-shear-cell") + " --out " + (dir / "b") + args);
+  ASSERT_EQ(stopped.exit_code, 143) << stopped.err;
+  EXPECT_NE(stopped.err.find("continue with --resume"), std::string::npos) << stopped.err;
+  {  // closed before the resume: HDF5 would share this open file with later readers
+    const io::FrameReader partial(dir / "b/frames.h5");
+    ASSERT_FALSE(partial.steps().empty());
+    EXPECT_LT(partial.steps().back(), 40000);
+    EXPECT_EQ(std::stoll(read_text(dir / "b/checkpoint.latest")), partial.steps().back());
+  }
+  const Result r = run(dir, "dilatant-shear-cell", "--out " + (dir / "b") + " --resume --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_frames(dir / "a/frames.h5", dir / "b/frames.h5");
+}
+
+TEST(Restart, EarlierOutputIsNeverOverwrittenUnlessAsked) {
+  ScratchDir dir;
+  const std::string args = " --out " + (dir / "a") + " --set particles.count=50 --duration 0.001 --quiet";
+  ASSERT_EQ(run(dir, "dilatant-box", args).exit_code, 0);
+  const std::string before = read_text(dir / "a/frames.h5");
+  const Result again = run(dir, "dilatant-box", args + " --set material.friction=0.3");
+  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_NE(again.err.find("frames.h5: exists; refusing to overwrite an earlier run"), std::string::npos) << again.err;
+  EXPECT_EQ(read_text(dir / "a/frames.h5"), before);
+  const Result physics = run(dir, "dilatant-box", "--out " + (dir / "a") + " --resume --set material.friction=0.3");
+  EXPECT_EQ(physics.exit_code, 1);
+  EXPECT_NE(physics.err.find("only run.* keys may change"), std::string::npos) << physics.err;
+  EXPECT_EQ(run(dir, "dilatant-box", args + " --overwrite --set material.friction=0.3").exit_code, 0);
+  EXPECT_NE(read_text(dir / "a/config.toml").find("friction = 0.3"), std::string::npos);
+  const Result nothing = run(dir, "dilatant-box", "--out " + (dir / "none") + " --resume");
+  EXPECT_EQ(nothing.exit_code, 1);
+  EXPECT_NE(nothing.err.find("nothing to resume"), std::string::npos) << nothing.err;
+}
+
+}  // namespace
+}  // namespace dilatant::test
