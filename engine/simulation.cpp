@@ -13,14 +13,13 @@ namespace dilatant {
 namespace {
 constexpr std::size_t particle_chunk = 1024;
 
-// Half a velocity Verlet kick, with fix nve/sphere's arithmetic (dt/2/m, then
-// dt/2/0.4/(r^2 m)) so that trajectories follow LIGGGHTS to round-off.
-inline void kick(ParticleStore& p, std::size_t n, double dt) {
-  const double dtf = 0.5 * dt;
-  const double dtfm = dtf / p.mass[n];
-  p.vx[n] += dtfm * p.fx[n], p.vy[n] += dtfm * p.fy[n], p.vz[n] += dtfm * p.fz[n];
-  const double dtirotate = dtf / 0.4 / (p.radius[n] * p.radius[n] * p.mass[n]);
-  p.wx[n] += dtirotate * p.tx[n], p.wy[n] += dtirotate * p.ty[n], p.wz[n] += dtirotate * p.tz[n];
+// Half a velocity Verlet kick. The factors are fix nve/sphere's dt/2/m and
+// dt/2/0.4/(r^2 m), computed with its arithmetic once per particle (the same values
+// it recomputes every step), and zero for kinematic particles, which keep the
+// velocity they were given.
+inline void kick(ParticleStore& p, const double* kv, const double* kw, std::size_t n) {
+  p.vx[n] += kv[n] * p.fx[n], p.vy[n] += kv[n] * p.fy[n], p.vz[n] += kv[n] * p.fz[n];
+  p.wx[n] += kw[n] * p.tx[n], p.wy[n] += kw[n] * p.ty[n], p.wz[n] += kw[n] * p.tz[n];
 }
 
 std::string vec_text(const Vec3d& v) {
@@ -61,6 +60,18 @@ std::size_t Simulation::add_wall(const Wall& w) {
     throw SimulationError("wall material " + std::to_string(w.material) + " does not exist");
   walls_.push_back(w);
   return walls_.size() - 1;
+}
+
+void Simulation::update_kick_factors() {
+  const double dtf = 0.5 * settings_.timestep;
+  kick_v_.resize(store_.size());
+  kick_w_.resize(store_.size());
+  for (std::size_t n = 0; n < store_.size(); ++n) {
+    const bool free = store_.is_free(n);
+    const double m = store_.mass[n], r = store_.radius[n];
+    kick_v_[n] = free ? dtf / m : 0.0;
+    kick_w_[n] = free ? dtf / 0.4 / (r * r * m) : 0.0;
+  }
 }
 
 void Simulation::update_index_of_id() {
@@ -104,6 +115,7 @@ void Simulation::rebuild(bool reorder) {
     store_.permute(order);
     wall_contacts_.permute(order);
     update_index_of_id();
+    update_kick_factors();
     grid_.bin(store_, domain_, cell);
   }
   neighbors_.build(store_, domain_, grid_, settings_.skin, scheduler_);
@@ -127,7 +139,7 @@ void Simulation::compute_forces(bool update_history, bool final_kick) {
       }
       store_.fx[n] = f.x, store_.fy[n] = f.y, store_.fz[n] = f.z;
       store_.tx[n] = t.x, store_.ty[n] = t.y, store_.tz[n] = t.z;
-      if (final_kick && store_.is_free(n)) kick(store_, n, settings_.timestep);
+      if (final_kick) kick(store_, kick_v_.data(), kick_w_.data(), n);
     }
   });
 }
@@ -138,7 +150,7 @@ bool Simulation::initial_integrate() {
   std::vector<char> moved((p.size() + particle_chunk - 1) / particle_chunk, 0);
   scheduler_.for_chunks(p.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {
-      if (p.is_free(n)) kick(p, n, dt);
+      kick(p, kick_v_.data(), kick_w_.data(), n);
       p.x[n] += dt * p.vx[n], p.y[n] += dt * p.vy[n], p.z[n] += dt * p.vz[n];
     }
     moved[begin / particle_chunk] = neighbors_.moved_beyond_half_skin(p, begin, end);
@@ -276,6 +288,7 @@ void Simulation::load_checkpoint(const std::string& path) {
   wall_contacts_.resize(walls_.size(), store_.size());
   wall_contacts_.load(r);
   update_index_of_id();
+  update_kick_factors();
   set_up_ = true;
 }
 

@@ -100,6 +100,7 @@ class Simulation {
   bool initial_integrate();
   void check_health(const char* where) const;
   void update_index_of_id();
+  void update_kick_factors();
 
   Domain domain_;
   std::vector<Material> materials_;
@@ -114,6 +115,7 @@ class Simulation {
   PairContacts pairs_;
   WallContacts wall_contacts_;
   std::vector<int64_t> index_of_id_;
+  AlignedVector<double> kick_v_, kick_w_;  // per particle, in store order
   bool set_up_ = false;
   int64_t step_ = 0;
   double time_ = 0;
