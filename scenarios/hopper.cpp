@@ -80,9 +80,9 @@ class Hopper : public Scenario {
   ScenarioSetup build(const Config& c, const RunParameters& run) override {
     const HopperShape h = shape(c);
     const double dmax = run.diameter_max;
-    // Random insertion stays below a volume fraction of about 0.3: insert into a
-    // taller wedge, settle with the outlet closed, then open it.
-    const double insert_height = h.fill_height(solid_volume(run) / 0.25);
+    // Random insertion into a wedge jams near a volume fraction of 0.25: insert into
+    // a taller wedge at 0.18, settle with the outlet closed, then open it.
+    const double insert_height = h.fill_height(solid_volume(run) / 0.18);
     const double settle_height = std::max(insert_height, h.wall_height) + 2 * dmax;
     const double x_half = h.half_width(settle_height) + 2 * dmax;
 
