@@ -47,9 +47,9 @@ class Box : public Scenario {
                         " on every axis");
     const double phi = static_cast<double>(run.count) * pi / 6 *
                        mean_diameter_cubed(run.diameter_min, run.diameter_max) / (l.x * l.y * l.z);
-    if (phi > 0.3)
+    if (phi > 0.25)
       throw ConfigError(c.describe("particles.count") + "would fill the box to a volume fraction of " +
-                        std::to_string(phi) + "; random insertion needs <= 0.3: enlarge the box or import a packing");
+                        std::to_string(phi) + "; random insertion needs <= 0.25: enlarge the box or import a packing");
   }
 
   ScenarioSetup build(const Config& c, const RunParameters& run) override {

@@ -142,7 +142,7 @@ TEST(ConfigErrors, GeometryThatCannotHoldTheParticles) {
   EXPECT_NE(error_of(*make_hopper(), "", {"hopper.outlet_width=3e-3"}).find("narrower outlets clog"),
             std::string::npos);
   const std::string box = error_of(*make_box(), "", {"particles.count=100000"});
-  EXPECT_NE(box.find("random insertion needs <= 0.3"), std::string::npos) << box;
+  EXPECT_NE(box.find("random insertion needs <= 0.25"), std::string::npos) << box;
 }
 
 TEST(ConfigErrors, TextChoicesAndBadFiles) {
