@@ -175,7 +175,24 @@ void Simulation::run(int64_t steps) {
   }
 }
 
-void Simulation::check_health(const char* where) const {
+// The first index in [0, n) for which bad(i) holds, or n; scanned in parallel chunks.
+template <class Bad>
+std::size_t first_bad(Scheduler& sched, std::size_t n, const Bad& bad) {
+  constexpr std::size_t chunk = 4096;
+  std::vector<std::size_t> first((n + chunk - 1) / chunk, n);
+  sched.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      if (bad(i)) {
+        first[begin / chunk] = i;
+        return;
+      }
+  });
+  for (std::size_t f : first)
+    if (f < n) return f;
+  return n;
+}
+
+void Simulation::check_health(const char* where) {
   const ParticleStore& p = store_;
   auto fail = [&](std::size_t n, const std::string& what) {
     std::ostringstream msg;
@@ -183,25 +200,39 @@ void Simulation::check_health(const char* where) const {
         << " " << what << "; check the timestep against the contact duration, and the initial overlaps";
     throw SimulationError(msg.str());
   };
-  for (std::size_t n = 0; n < p.size(); ++n) {
+  auto outside = [&](std::size_t n, int a) {
+    const double c = a == 0 ? p.x[n] : a == 1 ? p.y[n] : p.z[n];
+    return !domain_.periodic[a] && (c < domain_.lo_of(a) || c > domain_.hi_of(a));
+  };
+  const std::size_t n = first_bad(scheduler_, p.size(), [&](std::size_t q) {
+    return !finite(p.position(q)) || !finite(p.velocity(q)) || !finite(p.angular_velocity(q)) || outside(q, 0) ||
+           outside(q, 1) || outside(q, 2);
+  });
+  if (n < p.size()) {
     if (!finite(p.position(n))) fail(n, "has a non-finite position " + vec_text(p.position(n)));
     if (!finite(p.velocity(n))) fail(n, "has a non-finite velocity " + vec_text(p.velocity(n)));
     if (!finite(p.angular_velocity(n))) fail(n, "has a non-finite angular velocity " + vec_text(p.angular_velocity(n)));
-    const double c[3] = {p.x[n], p.y[n], p.z[n]};
     for (int a = 0; a < 3; ++a)
-      if (!domain_.periodic[a] && (c[a] < domain_.lo_of(a) || c[a] > domain_.hi_of(a)))
+      if (outside(n, a))
         fail(n, "left the bounded box along " + std::string(1, static_cast<char>('x' + a)) + " at " +
                     vec_text(p.position(n)));
   }
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    if (!pairs_.touching(k)) continue;
+  auto overlap_of = [&](std::size_t k) {
     const auto a = static_cast<std::size_t>(neighbors_.i[k]);
     const auto b = static_cast<std::size_t>(neighbors_.j[k]);
     const Vec3d d = domain_.minimum_image(p.position(a), p.position(b));
-    const double overlap = p.radius[a] + p.radius[b] - std::sqrt(dot(d, d));
-    if (overlap > settings_.max_overlap_fraction * std::min(p.radius[a], p.radius[b]))
-      fail(a, "overlaps particle id " + std::to_string(p.id[b]) + " by " + std::to_string(overlap) + " m");
-  }
+    return p.radius[a] + p.radius[b] - std::sqrt(dot(d, d));
+  };
+  auto too_deep = [&](std::size_t k) {
+    const auto a = static_cast<std::size_t>(neighbors_.i[k]);
+    const auto b = static_cast<std::size_t>(neighbors_.j[k]);
+    return pairs_.touching(k) && overlap_of(k) > settings_.max_overlap_fraction * std::min(p.radius[a], p.radius[b]);
+  };
+  const std::size_t k = first_bad(scheduler_, pairs_.size(), too_deep);
+  if (k < pairs_.size())
+    fail(static_cast<std::size_t>(neighbors_.i[k]),
+         "overlaps particle id " + std::to_string(p.id[static_cast<std::size_t>(neighbors_.j[k])]) + " by " +
+             std::to_string(overlap_of(k)) + " m");
 }
 
 std::vector<PairContactRecord> Simulation::pair_contact_records() const {

@@ -5,6 +5,6 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${DILATANT_BUILD_DIR:-"$here/build"}
 "$here/scripts/setup.sh"
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDILATANT_BUILD_TESTS=OFF -DDILATANT_BUILD_BENCH=OFF
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$(nproc)" --target dilatant-demo
 "$build/scenarios/dilatant-demo" --count 2000 --steps 5000 --threads "$(nproc)"

@@ -5,6 +5,6 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${DILATANT_BUILD_DIR:-"$here/build"}
 "$here/scripts/setup.sh"
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDILATANT_BUILD_BENCH=ON
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDILATANT_BUILD_TESTS=ON -DDILATANT_BUILD_BENCH=ON
 cmake --build "$build" -j "$(nproc)"
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 900

@@ -98,7 +98,7 @@ class Simulation {
   void compute_forces(bool update_history, bool final_kick);
   /// First half kick and drift; returns whether the neighbour list must be rebuilt.
   bool initial_integrate();
-  void check_health(const char* where) const;
+  void check_health(const char* where);
   void update_index_of_id();
   void update_kick_factors();
 
