@@ -37,8 +37,10 @@ class ParticleWallCell : public Scenario {
     c.add_real(p + "length_y", 9.6e-3, "m", "periodic length along y", Range::positive());
     c.add_real(p + "wall_thickness", 2.0, "1", "thickness of each frozen particle wall, in mean diameters",
                Range::positive());
-    c.add_real(p + "settle_gravity", 100.0, "m/s^2", "gravity along -z that settles the packing before the run",
-               Range::positive());
+    // The chute's walls stay where the packing put them, so its confining pressure is
+    // the settling weight: settle under the chute's own 5 m/s^2, or the bed jams.
+    c.add_real(p + "settle_gravity", kind_ == CellKind::chute ? 5.0 : 100.0, "m/s^2",
+               "gravity along -z that settles the packing before the run", Range::positive());
     const Real3 g = kind_ == CellKind::shear_cell ? Real3{0, 0, 0}
                     : kind_ == CellKind::chute    ? Real3{5.0, 0, 0}
                                                   : Real3{0, 0, -9.81};
