@@ -20,6 +20,7 @@ try:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
     import numpy as np
 except ImportError as error:  # say what is missing instead of a traceback
     sys.exit(f"plot_profiles.py: {error}; use Debian's /usr/bin/python3 with python3-matplotlib")
@@ -93,6 +94,12 @@ def figure(profiles, fits, quantity, out_path):
         ax.set_xlabel(r"$I$")
         if log:
             ax.set_xscale("log")
+            # Plain numbers at 1, 2 and 5 per decade: matplotlib's default labels every
+            # minor tick in 10^x notation, which overlap over less than a decade.
+            plain = matplotlib.ticker.FormatStrFormatter("%g")
+            ax.xaxis.set_major_formatter(plain)
+            ax.xaxis.set_minor_locator(matplotlib.ticker.LogLocator(base=10, subs=(2.0, 5.0)))
+            ax.xaxis.set_minor_formatter(plain)
         ax.set_title("semi-log" if log else "linear", fontsize=9)
     axes[0].legend(fontsize=7, frameon=False)
     fig.text(0.5, 0.005, r"filled markers: $\mu < \mu_s$", ha="center", fontsize=8)

@@ -16,3 +16,6 @@ target_link_libraries(dilatant-export-bed PRIVATE dilatant_bench_support CLI11::
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/CMakeLists.txt)
   add_subdirectory(analysis)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/CMakeLists.txt)
+  add_subdirectory(scenarios)
+endif()
