@@ -139,17 +139,23 @@ def campaign(quick, hopper_count):
         hs = {"particles.count": hopper_count}
         if hopper_count < 53125:
             hs["hopper.wall_height"] = HOPPER_WALL_HEIGHT
-    runs.append(dict(name="hopper", exe="dilatant-hopper", kind="hopper", group="hopper", sets=hs, phases=hph))
-    # Start order: the extremes of I at both pressures, the gravity cell and the chute,
-    # the middle of the I range, the Hertz check, the rest, the hopper last.
+    # The hopper starts last, mostly alone: it gets two threads.
+    runs.append(dict(name="hopper", exe="dilatant-hopper", kind="hopper", group="hopper", sets=hs, phases=hph,
+                     threads=2))
+    # Start order, so that a partial campaign is already informative: the lowest I at
+    # both pressures, the highest I at 300 Pa, the gravity cell, the highest I at 100 Pa,
+    # the chute, the middle of the I range, the Hertz cell, the rest, the hopper last.
+    first = ["shear_P300_I%.3f" % targets[0], "shear_P100_I%.3f" % targets[0], "shear_P300_I%.3f" % targets[-1],
+             "gravity_hooke", "shear_P100_I%.3f" % targets[-1], "chute"]
+    mid = len(targets) // 2
     prio = {}
     for k, r in enumerate(runs):
-        if r["group"] == "shear":
-            i = targets.index(r["target_I"])
-            rank = 0 if i in (0, len(targets) - 1) else (2 if i == len(targets) // 2 else 4)
+        if r["name"] in first:
+            prio[r["name"]] = (0, first.index(r["name"]))
+        elif r["group"] == "shear":
+            prio[r["name"]] = (1 if targets.index(r["target_I"]) == mid else 3, k)
         else:
-            rank = {"gravity_hooke": 1, "chute": 1, "gravity_hertz": 3, "hopper": 5}[r["name"]]
-        prio[r["name"]] = (rank, k)
+            prio[r["name"]] = ({"gravity_hertz": 2, "hopper": 4}[r["name"]], k)
     runs.sort(key=lambda r: prio[r["name"]])
     return runs
 
@@ -331,7 +337,7 @@ def do_run(run, args, bindir):
     save_json(stpath, st)
     exe = os.path.join(bindir, run["exe"])
     logfile = os.path.join(rundir, "driver.log")
-    threads = str(args.threads_per_run)
+    threads = str(run.get("threads", args.threads_per_run))
     base = [exe, "--out", rundir, "--threads", threads, "--quiet"]
 
     # --- spin-up: chunks until the series is stationary over the window ---------

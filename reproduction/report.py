@@ -218,6 +218,17 @@ def write(out, runs, states, timings, doc_dir, quick=False):
         L.append("")
         L += h
         L.append("")
+    import sensitivity  # noqa: E402 - reproduction/ is on sys.path (campaign.py)
+
+    sv = sensitivity.table(os.path.join(an, "shear", "profiles.csv"))
+    if sv:
+        L.append("### Sensitivity to the choices the study leaves open (refits of the same shear-cell profiles)")
+        L.append("")
+        L.append("The default convention: gdot = sqrt(gdot_ab gdot_ab / 2) with gdot_ab = dV_a/dr_b + dV_b/dr_a "
+                 "(simple shear: gdot), mu = sqrt(tau_ab tau_ab / 2) / P (docs/analysis.md).")
+        L.append("")
+        L += sv
+        L.append("")
     hz = hertz_table(an)
     if hz:
         L.append("### Hooke vs Hertz (shear cell with gravity)")
