@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "dilatant/scenarios/packing.hpp"
 #include "dilatant/scenarios/sheared_bed.hpp"
 
 namespace dilatant {
@@ -45,7 +46,18 @@ class ParticleWallCell : public Scenario {
                     : kind_ == CellKind::chute    ? Real3{5.0, 0, 0}
                                                   : Real3{0, 0, -9.81};
     c.add_real3(p + "gravity", g, "m/s^2", "gravity during the run");
-    if (kind_ == CellKind::chute) return;
+    if (kind_ == CellKind::chute) {
+      // Preparation (docs/scenarios.md): the settled bed flows under the run's gravity
+      // with the top wall floating under this pressure, then the wall is frozen, so the
+      // fixed walls hold a bed at its flowing packing fraction.
+      c.add_real(p + "prepare_pressure_ratio", 0.8, "1",
+                 "pressure on the floating top wall while preparing, as a fraction of the wall shear stress the "
+                 "weight needs (free mass |G| / (2 Lx Ly)); 0: no preparation, walls frozen as settled",
+                 Range::non_negative());
+      c.add_real(p + "prepare_time", 0.05, "s",
+                 "duration of the preparation, after which the top wall is frozen where it is", Range::non_negative());
+      return;
+    }
     c.add_real(p + "wall_pressure", kind_ == CellKind::shear_cell ? 300.0 : 200.0, "Pa",
                "pressure Pw applied on the top wall", Range::positive());
     c.add_real(p + "wall_velocity", kind_ == CellKind::shear_cell ? 1.5 : 4.0, "m/s",
@@ -102,8 +114,11 @@ class ParticleWallCell : public Scenario {
     const Real3 g = c.real3(p + "gravity");
     s.gravity = {g[0], g[1], g[2]};
     s.particles = bed.particles;
-    if (kind_ == CellKind::chute)
+    if (kind_ == CellKind::chute) {
       for (ParticleInit& q : s.particles) q.velocity = {0, 0, 0};
+      if (c.real(p + "prepare_pressure_ratio") > 0 && c.real(p + "prepare_time") > 0)
+        prepare_chute(s, c.real(p + "prepare_pressure_ratio"), c.real(p + "prepare_time"), run);
+    }
     return s;
   }
 
@@ -178,6 +193,59 @@ class ParticleWallCell : public Scenario {
   }
 
  private:
+  // The chute's preparation: with the run's gravity along x the bed flows while the top
+  // layer floats in z under P0 = ratio * (the shear stress each wall must carry, free
+  // mass |G| / 2A) by the shear cell's control law (Vw = 0, M its particles' mass,
+  // tau 1 ms), so the bed dilates to a flowing packing fraction.
+  // The top layer is then frozen where it is (moving it to its mean height would
+  // change contact overlaps of nanometres by its fluctuations of micrometres: a kick
+  // that stops and reverses the flow); the free particles keep their velocities.
+  static void prepare_chute(ScenarioSetup& s, double ratio, double duration, const RunParameters& run) {
+    double zmin = 1e308, zmax = -1e308;
+    for (const ParticleInit& q : s.particles) zmin = std::min(zmin, q.position.z), zmax = std::max(zmax, q.position.z);
+    const double mid = 0.5 * (zmin + zmax);
+    Domain d = s.domain;
+    d.hi.z += std::max(0.5 * (zmax - zmin), 10 * run.diameter_max);  // head room for the dilating bed
+    SimulationSettings settings = run.settings;
+    settings.gravity = s.gravity;
+    Simulation sim(d, {run.material}, settings);
+    std::vector<int64_t> top;
+    for (const ParticleInit& q : s.particles) {
+      sim.add_particle(q);
+      if (q.group != Group::free && q.position.z > mid) top.push_back(q.id);
+    }
+    sim.setup();
+    double mass = 0;
+    for (int64_t id : top) mass += sim.particles().mass[sim.index_of(id)];
+    const double area = d.length(0) * d.length(1), dt = settings.timestep, tau = 1e-3;
+    double free_mass = 0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+      if (sim.particles().is_free(i)) free_mass += sim.particles().mass[i];
+    const double g_parallel = std::sqrt(s.gravity.x * s.gravity.x + s.gravity.y * s.gravity.y);
+    const double pressure = ratio * free_mass * g_parallel / (2 * area);
+    const auto steps = static_cast<int64_t>(std::llround(duration / dt));
+    double w = 0;
+    for (int64_t k = 0; k < steps; ++k) {
+      sim.run(1);
+      const WallSums t = sums(sim, top);
+      w += dt * ((t.fz - pressure * area) / mass - w / tau);
+      ParticleStore& ps = sim.particles();
+      for (int64_t id : top) {
+        const std::size_t i = sim.index_of(id);
+        ps.vx[i] = ps.vy[i] = 0;
+        ps.vz[i] = w;
+      }
+    }
+    s.particles = snapshot(sim);
+    double z_top = -1e308;
+    for (ParticleInit& q : s.particles) {
+      q.position = {sim.domain().wrap(0, q.position.x), sim.domain().wrap(1, q.position.y), q.position.z};
+      if (q.group != Group::free) q.velocity = q.angular_velocity = {0, 0, 0};
+      z_top = std::max(z_top, q.position.z);
+    }
+    s.domain.hi.z = std::max(s.domain.hi.z, z_top + 2 * run.diameter_max);
+  }
+
   static WallSums sums(const Simulation& sim, const std::vector<int64_t>& ids) {
     WallSums w;
     const ParticleStore& s = sim.particles();

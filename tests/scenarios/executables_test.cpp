@@ -86,12 +86,65 @@ TEST(Executables, ShearCellGravityHertzSmoke) {
 TEST(Executables, ChuteSmokeFlowsAlongGravity) {
   ScratchDir dir;
   const Result r = run(dir, "dilatant-chute",
-                       "--out " + (dir / "out") + " " + small_cell("chute") + " --steps 3000 --frame-every 0.001");
+                       "--out " + (dir / "out") + " " + small_cell("chute") +
+                           " --set chute.prepare_time=0.01 --steps 3000 --frame-every 0.001");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_valid_frames(dir / "out/frames.h5", "chute", 400, 4);
   const std::vector<double> vx = series_column(dir / "out/series.csv", "mean_velocity_x", nullptr);
   ASSERT_FALSE(vx.empty());
   EXPECT_GT(vx.back(), 0.0);  // gravity +x accelerates the bed between the fixed walls
+}
+
+// The chute prepared under a floating top wall keeps flowing between its fixed walls,
+// faster in the middle than at the walls. 800 particles in 4 x 4 mm (a free bed about
+// 21 mm = 26 d tall, so each wall carries some 75 Pa of weight). Without the
+// preparation (prepare_pressure_ratio = 0) this bed stick-slips: the mean vx falls
+// below 0.01 m/s within 20 ms and the bed stops repeatedly (docs/scenarios.md). With
+// it the mean vx stays near or above 0.1 m/s and grows slowly. The checks: every row
+// from 10 ms on above 0.05 m/s (five times the stalled bed, half the prepared flow's
+// start), the last 10 ms not slower than 0.9 x the first 10 ms (not slowing to rest),
+// and at the last frame the middle third at least 1.5 x as fast as the free
+// particles within 3 d of the walls (about 2.5 x in this run).
+TEST(Executables, ChuteKeepsFlowingWithAShearProfile) {
+  ScratchDir dir;
+  const Result r = run(dir, "dilatant-chute",
+                       "--out " + (dir / "out") +
+                           " --set particles.count=800 --set chute.length_x=4e-3 --set chute.length_y=4e-3"
+                           " --set chute.settle_gravity=100 --duration 0.06 --frame-every 0.01"
+                           " --set run.series_every=0.002 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<double> t;
+  const std::vector<double> vx = series_column(dir / "out/series.csv", "mean_velocity_x", &t);
+  ASSERT_EQ(vx.size(), 31u);
+  double first = 0, last = 0;
+  for (std::size_t k = 0; k < vx.size(); ++k) {
+    if (t[k] > 0.01 - 1e-9) {
+      EXPECT_GT(vx[k], 0.05) << "t = " << t[k];
+    }
+    if (t[k] < 0.01 + 1e-9) first += vx[k] / 6;
+    if (t[k] > 0.05 - 1e-9) last += vx[k] / 6;
+  }
+  EXPECT_GT(last, 0.9 * first);
+  const io::FrameReader frames(dir / "out/frames.h5");
+  const io::Frame f = frames.read(frames.steps().back());
+  double zb = -1e308, zt = 1e308, zmid = 0;
+  for (std::size_t i = 0; i < f.id.size(); ++i) zmid += f.position[i][2] / static_cast<double>(f.id.size());
+  for (std::size_t i = 0; i < f.id.size(); ++i) {  // the inner faces: innermost wall-particle centres
+    if (f.group[i] == 0) continue;
+    if (f.position[i][2] < zmid) zb = std::max(zb, f.position[i][2]);
+    else zt = std::min(zt, f.position[i][2]);
+  }
+  const double h = zt - zb, d = 0.8e-3;
+  double centre = 0, nc = 0, wall = 0, nw = 0;
+  for (std::size_t i = 0; i < f.id.size(); ++i) {
+    if (f.group[i] != 0) continue;
+    const double z = f.position[i][2];
+    if (std::abs(z - 0.5 * (zb + zt)) < h / 6) centre += f.velocity[i][0], nc += 1;
+    if (z - zb < 3 * d || zt - z < 3 * d) wall += f.velocity[i][0], nw += 1;
+  }
+  ASSERT_GT(nc, 10);
+  ASSERT_GT(nw, 10);
+  EXPECT_GT(centre / nc, 1.5 * (wall / nw)) << "centre " << centre / nc << " m/s, walls " << wall / nw << " m/s";
 }
 
 TEST(Executables, HopperKeepsItsParticlesWhileDischarging) {

@@ -2,7 +2,11 @@
 // The study's three cells between particle walls (PAPER.md a-c), periodic in x and y:
 //   shear_cell          top wall slides at Vw in x and floats in z under Pw; no gravity
 //   shear_cell_gravity  the same with gravity along -z (Pw 200 Pa, Vw 4 m/s)
-//   chute               both walls fixed; gravity along x, parallel to them
+//   chute               both walls fixed; gravity along x, parallel to them. Before the
+//                       run the bed flows under that gravity with the top wall floating
+//                       under 0.8 x the shear stress each wall must carry, and the wall
+//                       is then frozen: the fixed walls hold a flowing packing (a bed
+//                       frozen as settled is too dense to flow between fixed walls).
 // Walls are dense layers of the particles themselves, frozen (kinematic) after the
 // packing settled (sheared_bed.hpp).
 //
