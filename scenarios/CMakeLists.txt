@@ -1,4 +1,5 @@
 add_library(dilatant_scenarios STATIC
+  lammps_data.cpp
   lammps_dump.cpp
   packing.cpp
   sheared_bed.cpp)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "dilatant/scenarios/lammps_data.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 #include "dilatant/scenarios/packing.hpp"
 
@@ -23,24 +24,30 @@ class Box : public Scenario {
     c.set_default("particles.count", int64_t{1000});
     c.set_default("run.duration", 0.01);
     c.set_default("run.frame_every", 1e-3);
-    c.add_real3("box.lo", {0, 0, 0}, "m", "lower corner (ignored when importing: the dump's box is used)");
+    c.add_real3("box.lo", {0, 0, 0}, "m", "lower corner (ignored when importing: the file's box is used)");
     c.add_real3("box.hi", {0.01, 0.01, 0.02}, "m", "upper corner (ignored when importing)");
-    c.add_bool3("box.periodic", {true, true, false}, "periodic per axis (ignored when importing)");
+    c.add_bool3("box.periodic", {true, true, false},
+                "periodic per axis (ignored when importing a dump: its pp flags are used; used with a data file)");
     c.add_bool("box.bounded_axis_walls", true, "planar walls at lo and hi of every bounded axis");
     c.add_walls("box.walls", "extra planar walls");
     c.add_real3("box.gravity", {0, 0, -9.81}, "m/s^2", "gravity");
     c.add_text("box.import", "", "LIGGGHTS/LAMMPS dump custom file to start from (empty: random insertion)");
-    c.add_integer("box.import_free_type", 1, "dump type of free particles (other types are kinematic)",
+    c.add_text("box.import_data", "",
+               "LIGGGHTS data file (atom_style granular) to start from; its box is used, periodic per box.periodic");
+    c.add_integer("box.import_free_type", 1, "dump or data type of free particles (other types are kinematic)",
                   Range::closed(1, 1000));
     c.add_text("box.export", "final.dump", "dump written at the end (relative: inside --out; empty: none)");
   }
 
   void check(const Config& c, const RunParameters& run) const override {
-    if (!c.text("box.import").empty()) {
-      if (!std::filesystem::exists(c.text("box.import")))
-        throw ConfigError(c.describe("box.import") + "no such file");
-      return;
-    }
+    if (!c.text("box.import").empty() && !c.text("box.import_data").empty())
+      throw ConfigError(c.describe("box.import_data") + "box.import = '" + c.text("box.import") +
+                        "' is set too: start from a dump or from a data file, not both");
+    for (const char* key : {"box.import", "box.import_data"})
+      if (!c.text(key).empty()) {
+        if (!std::filesystem::exists(c.text(key))) throw ConfigError(c.describe(key) + "no such file");
+        return;
+      }
     const Vec3d l = vec(c.real3("box.hi")) - vec(c.real3("box.lo"));
     if (!(l.x > 0 && l.y > 0 && l.z > 0))
       throw ConfigError(c.describe("box.hi") + "must exceed box.lo = " + to_toml_value(c.value("box.lo")) +
@@ -55,7 +62,7 @@ class Box : public Scenario {
   ScenarioSetup build(const Config& c, const RunParameters& run) override {
     ScenarioSetup s;
     s.gravity = vec(c.real3("box.gravity"));
-    if (c.text("box.import").empty()) {
+    if (c.text("box.import").empty() && c.text("box.import_data").empty()) {
       s.domain.lo = vec(c.real3("box.lo"));
       s.domain.hi = vec(c.real3("box.hi"));
       const Bool3 p = c.bool3("box.periodic");
@@ -67,8 +74,13 @@ class Box : public Scenario {
       ins.seed = run.seed;
       s.particles = insert_random({s.domain.lo, s.domain.hi}, s.domain, ins);
     } else {
-      const DumpFrame dump = read_dump(c.text("box.import"));
+      const bool data = !c.text("box.import_data").empty();
+      const DumpFrame dump = data ? read_data_file(c.text("box.import_data")) : read_dump(c.text("box.import"));
       s.domain = dump.domain;
+      if (data) {  // a data file does not say which axes are periodic
+        const Bool3 p = c.bool3("box.periodic");
+        s.domain.periodic = {p[0], p[1], p[2]};
+      }
       first_step_ = dump.step;
       const int free_type = static_cast<int>(c.integer("box.import_free_type"));
       int max_type = 1;

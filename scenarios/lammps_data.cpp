@@ -1,0 +1,186 @@
+#include "dilatant/scenarios/lammps_data.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "dilatant/engine/error.hpp"
+
+namespace dilatant {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what) {
+  throw SimulationError(path + ":" + std::to_string(line) + ": " + what);
+}
+
+double number(const std::string& path, std::size_t line, const std::string& text, const char* what) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  fail(path, line, std::string(what) + " '" + text + "' is not a number");
+}
+
+long long integer(const std::string& path, std::size_t line, const std::string& text, const char* what) {
+  try {
+    std::size_t used = 0;
+    const long long v = std::stoll(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  fail(path, line, std::string(what) + " '" + text + "' is not an integer");
+}
+
+std::vector<std::string> tokens(std::string text) {
+  const std::size_t hash = text.find('#');
+  if (hash != std::string::npos) text.erase(hash);
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  for (std::string t; in >> t;) out.push_back(t);
+  return out;
+}
+
+std::string join(const std::vector<std::string>& t) {
+  std::string s;
+  for (const std::string& x : t) s += (s.empty() ? "" : " ") + x;
+  return s;
+}
+
+}  // namespace
+
+DumpFrame read_data_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SimulationError(path + ": cannot open data file");
+  constexpr double pi = 3.14159265358979323846;  // MY_PI of LAMMPS
+  DumpFrame frame;
+  std::string text;
+  std::size_t line = 0;
+  if (!std::getline(in, text)) throw SimulationError(path + ": empty data file (expected a title line)");
+  ++line;  // the title line is a comment
+
+  long long natoms = -1, ntypes = 1;
+  bool bounds[3] = {false, false, false};
+  bool have_atoms = false, have_velocities = false;
+  std::map<int64_t, std::size_t> index;  // id -> position in frame.particles
+  struct Velocity {
+    std::size_t line;
+    Vec3d v, w;
+  };
+  std::map<int64_t, Velocity> velocities;
+
+  // The next non-blank line of a section; fails naming what is missing.
+  auto section_row = [&](const char* section, long long n, long long have) {
+    for (;;) {
+      if (!std::getline(in, text))
+        fail(path, line, std::string("file ends in the ") + section + " section after " + std::to_string(have) +
+                             " of " + std::to_string(n) + " lines");
+      ++line;
+      std::vector<std::string> t = tokens(text);
+      if (!t.empty()) return t;
+    }
+  };
+
+  while (std::getline(in, text)) {
+    ++line;
+    const std::vector<std::string> t = tokens(text);
+    if (t.empty()) continue;
+    const std::string word = t[0];
+    if (t.size() == 1 && (word == "Atoms" || word == "Velocities")) {
+      if (natoms < 0) fail(path, line, "section '" + word + "' before the header's 'N atoms' line");
+      if (word == "Atoms") {
+        if (have_atoms) fail(path, line, "a second 'Atoms' section");
+        for (int a = 0; a < 3; ++a)
+          if (!bounds[a])
+            fail(path, line, std::string("the header has no '") + "xyz"[a] + "lo " + "xyz"[a] + "hi' line");
+        for (long long n = 0; n < natoms; ++n) {
+          const std::vector<std::string> r = section_row("Atoms", natoms, n);
+          if (r.size() != 7 && r.size() != 10)
+            fail(path, line, "Atoms line has " + std::to_string(r.size()) +
+                                 " values; atom_style granular needs 7 (id type diameter density x y z) or 10 "
+                                 "(with image flags)");
+          DumpParticle d;
+          d.particle.id = integer(path, line, r[0], "atom id");
+          if (d.particle.id < 1) fail(path, line, "atom id " + r[0] + " must be positive");
+          const long long type = integer(path, line, r[1], "atom type");
+          if (type < 1 || type > ntypes)
+            fail(path, line, "atom type " + r[1] + " outside 1.." + std::to_string(ntypes) + " (header: " +
+                                 std::to_string(ntypes) + " atom types)");
+          d.type = static_cast<int>(type);
+          const double diameter = number(path, line, r[2], "diameter");
+          const double density = number(path, line, r[3], "density");
+          if (!(diameter > 0)) fail(path, line, "diameter " + r[2] + " must be positive");
+          if (!(density > 0)) fail(path, line, "density " + r[3] + " must be positive");
+          const double radius = 0.5 * diameter;
+          d.particle.radius = radius;
+          d.mass = 4.0 * pi / 3.0 * radius * radius * radius * density;  // as LAMMPS's atom_vec_sphere
+          d.particle.position = {number(path, line, r[4], "x"), number(path, line, r[5], "y"),
+                                 number(path, line, r[6], "z")};
+          for (std::size_t k = 7; k < r.size(); ++k) integer(path, line, r[k], "image flag");
+          if (!index.emplace(d.particle.id, frame.particles.size()).second)
+            fail(path, line, "atom id " + r[0] + " appears twice");
+          frame.particles.push_back(d);
+        }
+        have_atoms = true;
+      } else {
+        if (have_velocities) fail(path, line, "a second 'Velocities' section");
+        for (long long n = 0; n < natoms; ++n) {
+          const std::vector<std::string> r = section_row("Velocities", natoms, n);
+          if (r.size() != 7)
+            fail(path, line, "Velocities line has " + std::to_string(r.size()) +
+                                 " values; atom_style granular needs 7 (id vx vy vz omegax omegay omegaz)");
+          Velocity v;
+          v.line = line;
+          const int64_t id = integer(path, line, r[0], "atom id");
+          v.v = {number(path, line, r[1], "vx"), number(path, line, r[2], "vy"), number(path, line, r[3], "vz")};
+          v.w = {number(path, line, r[4], "omegax"), number(path, line, r[5], "omegay"),
+                 number(path, line, r[6], "omegaz")};
+          if (!velocities.emplace(id, v).second) fail(path, line, "atom id " + r[0] + " appears twice in Velocities");
+        }
+        have_velocities = true;
+      }
+      continue;
+    }
+    if (have_atoms || have_velocities)
+      fail(path, line, "'" + join(t) + "': only the sections Atoms and Velocities are read (atom_style granular)");
+    // Header lines.
+    if (t.size() == 2 && t[1] == "atoms") {
+      natoms = integer(path, line, t[0], "atom count");
+      if (natoms < 0) fail(path, line, "atom count " + t[0] + " must not be negative");
+    } else if (t.size() == 3 && t[1] == "atom" && t[2] == "types") {
+      ntypes = integer(path, line, t[0], "atom type count");
+      if (ntypes < 1) fail(path, line, "atom type count " + t[0] + " must be at least 1");
+    } else if (t.size() == 4 && t[2].size() == 3 && t[2].substr(1) == "lo" && t[3] == t[2].substr(0, 1) + "hi" &&
+               (t[2][0] == 'x' || t[2][0] == 'y' || t[2][0] == 'z')) {
+      const int a = t[2][0] - 'x';
+      const double lo = number(path, line, t[0], "box bound"), hi = number(path, line, t[1], "box bound");
+      if (!(hi > lo)) fail(path, line, "box bounds " + t[0] + " " + t[1] + ": hi must exceed lo");
+      (a == 0 ? frame.domain.lo.x : a == 1 ? frame.domain.lo.y : frame.domain.lo.z) = lo;
+      (a == 0 ? frame.domain.hi.x : a == 1 ? frame.domain.hi.y : frame.domain.hi.z) = hi;
+      bounds[a] = true;
+    } else if (t.size() == 6 && t[3] == "xy" && t[4] == "xz" && t[5] == "yz") {
+      fail(path, line, "triclinic boxes (xy xz yz) are not supported");
+    } else if (t.size() >= 2 && t[0] == "0") {
+      // "0 bonds", "0 bond types", ...: nothing of the kind, harmless.
+    } else {
+      fail(path, line, "'" + join(t) + "' is not a header line of an atom_style granular data file "
+                                       "(N atoms, N atom types, lo hi xlo xhi/ylo yhi/zlo zhi) nor a section "
+                                       "(Atoms, Velocities)");
+    }
+  }
+  if (!have_atoms) throw SimulationError(path + ": no 'Atoms' section found");
+  for (const auto& [id, v] : velocities) {
+    const auto it = index.find(id);
+    if (it == index.end())
+      fail(path, v.line, "Velocities line of atom id " + std::to_string(id) + ", which is not in Atoms");
+    frame.particles[it->second].particle.velocity = v.v;
+    frame.particles[it->second].particle.angular_velocity = v.w;
+  }
+  return frame;
+}
+
+}  // namespace dilatant
