@@ -87,10 +87,13 @@ HOPPER_WALL_HEIGHT = 0.12
 
 # Steady-state tolerances per series column: (column, kind, tolerance)
 #   rel: |m2 - m1| <= tol * |mean|   abs: |m2 - m1| <= tol
-# where m1, m2 are the means of the two halves of the last `window` of the series.
-CELL_CHECKS = [("height", "rel", 0.002), ("wall_mu", "abs", 0.02), ("kinetic_energy", "rel", 0.05),
+# where m1, m2 are the means of the two halves of the last `window` of the series;
+# except for the "strict" columns a drift within 3 standard errors of the difference
+# (noise, from the autocorrelation time) also passes. Two consecutive passing chunk
+# ends are required.
+CELL_CHECKS = [("height", "rel", 0.002, "strict"), ("wall_mu", "abs", 0.02), ("kinetic_energy", "rel", 0.05),
                ("mean_velocity_x", "rel", 0.03)]
-CHUTE_CHECKS = [("mean_velocity_x", "rel", 0.02), ("kinetic_energy", "rel", 0.05),
+CHUTE_CHECKS = [("mean_velocity_x", "rel", 0.02, "strict"), ("kinetic_energy", "rel", 0.05),
                 ("wall_shear", "rel", 0.05)]
 HOPPER_CHECKS = [("discharge_rate", "rel", 0.10), ("kinetic_energy", "rel", 0.05),
                  ("mean_velocity_z", "rel", 0.10)]
@@ -212,7 +215,8 @@ def read_series(path):
 
 
 def stationarity(series, checks, window, t_end=None):
-    """Test the last `window` seconds of the series: halves' means within tolerance.
+    """Test the last `window` seconds of the series: the halves' means must agree within
+    the tolerance, or within 3 standard errors of their difference (noise).
 
     Returns (ok, details) with details[column] = dict(mean, drift, tol, ok)."""
     if not series:
@@ -226,7 +230,9 @@ def stationarity(series, checks, window, t_end=None):
         return False, {}
     half = tt[0] + 0.5 * (tt[-1] - tt[0])
     details, ok = {}, True
-    for col, kind, tol in checks:
+    for check in checks:
+        col, kind, tol = check[:3]
+        strict = len(check) > 3 and check[3] == "strict"
         if col not in series:
             continue
         v = series[col][sel]
@@ -237,9 +243,17 @@ def stationarity(series, checks, window, t_end=None):
         m1, m2, m = float(first.mean()), float(second.mean()), float(v.mean())
         drift = abs(m2 - m1)
         limit = tol * abs(m) if kind == "rel" else tol
-        good = drift <= limit
-        details[col] = dict(mean=m, first=m1, second=m2, drift=drift, limit=limit,
-                            std=float(v.std()), ok=bool(good))
+        # The noise of the difference of the two half-window means, from the
+        # integrated autocorrelation time: a drift within 3 of its standard errors is
+        # not evidence of a trend (quasi-static cells fluctuate by more than the
+        # tolerance over a window of a fraction of a strain unit).
+        dt = float(tt[1] - tt[0])
+        tau = autocorr_time(v, dt)
+        n_eff = max(1.0, 0.5 * len(v) * dt / max(2 * tau, dt)) if math.isfinite(tau) else 1.0
+        noise = 3.0 * math.sqrt((float(first.var()) + float(second.var())) / n_eff)
+        good = drift <= (limit if strict else max(limit, noise))
+        details[col] = dict(mean=m, first=m1, second=m2, drift=drift, limit=limit, noise_limit=noise,
+                            autocorr_time=tau, std=float(v.std()), ok=bool(good))
         ok = ok and good
     del half
     return ok, details
@@ -319,6 +333,8 @@ def particle_count(run, rundir):
 
 def do_run(run, args, bindir):
     name = run["name"]
+    if STOP.is_set():
+        return None
     rundir = os.path.join(args.out, "runs", name)
     os.makedirs(rundir, exist_ok=True)
     stpath = os.path.join(rundir, "driver.json")
@@ -360,7 +376,8 @@ def do_run(run, args, bindir):
         ok, det = stationarity(series, checks, ph.window)
         st["checks"].append(dict(t=t_next, ok=ok, details=det))
         enough = t_next >= ph.spin_min - 1e-9
-        if (ok and enough) or t_next >= ph.spin_max - 1e-9:
+        twice = len(st["checks"]) >= 2 and st["checks"][-2]["ok"]
+        if (ok and twice and enough) or t_next >= ph.spin_max - 1e-9:
             st["phase"] = "record"
             st["t_steady"] = t_next
             st["converged"] = bool(ok)
@@ -383,7 +400,7 @@ def do_run(run, args, bindir):
             dt = float(series["time"][1] - series["time"][0])
             rec = series["time"] > st["t_steady"]
             acf = {}
-            for col, _, _ in checks:
+            for col in (c[0] for c in checks):
                 if col in series:
                     acf[col] = autocorr_time(series[col][rec], dt)
             n = particle_count(run, rundir)
@@ -570,7 +587,9 @@ def main():
         for fu in cf.as_completed(futs):
             r = futs[fu]
             try:
-                states[r["name"]] = fu.result()
+                res = fu.result()
+                if res is not None:
+                    states[r["name"]] = res
             except Exception as e:  # noqa: BLE001 - report and go on with the others
                 failed.append(r["name"])
                 log("%s FAILED: %s" % (r["name"], e))

@@ -11,6 +11,7 @@ import time
 PAPER = dict(phi_c=0.592, A=0.127, mu_s=0.374, I_0=0.767, mu_2=1.075)
 # the reproduction criteria of PAPER.md (I_0, mu_2 weakly constrained: no criterion)
 CRITERIA = dict(phi_c=("abs", 0.01), A=("rel", 0.25), mu_s=("abs", 0.03))
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BEGIN = "<!-- GENERATED:BEGIN (reproduction/report.py rewrites this block) -->"
 END = "<!-- GENERATED:END -->"
 
@@ -78,7 +79,7 @@ def runs_table(runs, states, shear_profiles):
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         s = states.get(r["name"])
-        if not s:
+        if not s or (s.get("phase") == "spinup" and not s.get("t")):
             lines.append("| %s | %s | %s | - | not run | | | | | | |" % (r["name"], r.get("Pw", "-"), r.get("Vw", "-")))
             continue
         done = s.get("phase") == "done"
@@ -196,8 +197,8 @@ def write(out, runs, states, timings, doc_dir, quick=False):
     missing = [r["name"] for r in runs if r["name"] not in done]
     L = []
     L.append("_Generated %s (dilatant commit %s) by `reproduction/run.sh%s` from %s; %d of %d runs finished%s._" % (
-        time.strftime("%Y-%m-%d %H:%M"), timings.get("git_commit", "?"), " --quick" if quick else "", os.path.relpath(out, os.path.dirname(doc_dir))
-        if not quick else out, len(done), len(runs), (" (not yet: " + ", ".join(missing) + ")") if missing else ""))
+        time.strftime("%Y-%m-%d %H:%M"), timings.get("git_commit", "?"), " --quick" if quick else "", (os.path.relpath(out, REPO)
+        if out.startswith(REPO + os.sep) else out), len(done), len(runs), (" (not yet: " + ", ".join(missing) + ")") if missing else ""))
     L.append("")
     L.append("### Fitted constants (shear cells pooled)")
     L.append("")
