@@ -37,19 +37,15 @@ inline bool any(const Mask& m) { return xsimd::any(m); }
 /// particle and slot indices (half the bytes of int64 in the pair list).
 template <class T> struct Lanes;
 template <> struct Lanes<double> {
-  static constexpr std::size_t count = 1;
   static double load(const double* p) { return *p; }
   static void store(double* p, double v) { *p = v; }
-  static double broadcast(double v) { return v; }
   static double gather(const double* base, const int32_t* index) { return base[*index]; }
   static void scatter(double* base, const int32_t* index, double v) { base[*index] = v; }
   static unsigned bits(bool m) { return m ? 1u : 0u; }
 };
 template <> struct Lanes<Batch> {
-  static constexpr std::size_t count = width;
   static Batch load(const double* p) { return Batch::load_unaligned(p); }
   static void store(double* p, const Batch& v) { v.store_unaligned(p); }
-  static Batch broadcast(double v) { return Batch(v); }
   // xsimd 8.1's Batch::gather never reaches its own AVX2/AVX-512 overloads for
   // doubles (it falls back to lane-by-lane inserts), so the instructions are called here.
   static Batch gather(const double* base, const int32_t* index) {
