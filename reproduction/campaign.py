@@ -170,6 +170,8 @@ def campaign(quick, hopper_count):
 PRINT_LOCK = threading.Lock()
 T0 = time.time()
 STOP = threading.Event()
+GIT_COMMIT = subprocess.run(["git", "-C", REPO, "describe", "--always", "--dirty"], capture_output=True,
+                            text=True).stdout.strip()
 
 
 def log(msg):
@@ -346,7 +348,8 @@ def do_run(run, args, bindir):
         return st
     if st is None or not os.path.exists(os.path.join(rundir, "frames.h5")):
         st = dict(name=name, phase="spinup", t=0.0, checks=[], wall_spinup=0.0, wall_record=0.0,
-                  sets=run["sets"], phases=ph.as_dict(), exe=run["exe"], kind=run["kind"], group=run["group"])
+                  sets=run["sets"], phases=ph.as_dict(), exe=run["exe"], kind=run["kind"], group=run["group"],
+                  git_commit=GIT_COMMIT)
         for k in ("target_I", "Pw", "Vw"):
             if k in run:
                 st[k] = run[k]
@@ -568,8 +571,7 @@ def main():
     timings = load_json(os.path.join(args.out, "timings.json"), {}) or {}
     if not args.no_build:
         build(args, timings)
-    timings["git_commit"] = subprocess.run(["git", "-C", REPO, "rev-parse", "--short", "HEAD"],
-                                           capture_output=True, text=True).stdout.strip()
+    timings["git_commit"] = GIT_COMMIT
     bindir = os.path.join(args.build_dir, "scenarios")
     abin = os.path.join(args.build_dir, "analysis")
 

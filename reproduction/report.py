@@ -75,23 +75,25 @@ def constants_table(fits):
 
 def runs_table(runs, states, shear_profiles):
     lines = ["| run | Pw [Pa] | Vw [m/s] | particles | spin-up waited [s] | stationary | recorded [s] (frames) |"
-             " mean I | mean phi | wall: spin-up + record [s] | particle-steps/s |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             " mean I | mean phi | mean sigma_zz / Pw | wall: spin-up + record [s] | particle-steps/s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         s = states.get(r["name"])
         if not s or (s.get("phase") == "spinup" and not s.get("t")):
-            lines.append("| %s | %s | %s | - | not run | | | | | | |" % (r["name"], r.get("Pw", "-"), r.get("Vw", "-")))
+            lines.append("| %s | %s | %s | - | not run | | | | | | | |" % (r["name"], _g(r.get("Pw")),
+                                                                       _g(r.get("Vw"))))
             continue
         done = s.get("phase") == "done"
         rows = shear_profiles.get(r["name"], [])
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        szz = _mean(rows, "sigma_zz") / r["Pw"] if rows and r.get("Pw") else None
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             r["name"], _g(r.get("Pw")), _g(r.get("Vw")), s.get("particles", "-"),
             _f(s.get("t_steady"), 2) if "t_steady" in s else "(%s so far)" % _f(s.get("t"), 2),
             ("yes" if s.get("converged") else "**no**") if "converged" in s else "-",
             ("%s (%d)" % (_f(s["phases"]["record"], 2), s.get("frames_recorded", 0))) if done else
             s.get("phase", "-"),
             _f(_mean(rows, "I"), 3) if rows else "-", _f(_mean(rows, "phi"), 4) if rows else "-",
-            "%.0f + %.0f" % (s.get("wall_spinup", 0), s.get("wall_record", 0)),
+            _f(szz, 3), "%.0f + %.0f" % (s.get("wall_spinup", 0), s.get("wall_record", 0)),
             _g(s.get("particle_steps_per_s"))))
     return lines
 
@@ -196,7 +198,7 @@ def write(out, runs, states, timings, doc_dir, quick=False):
     done = [r["name"] for r in runs if states.get(r["name"], {}).get("phase") == "done"]
     missing = [r["name"] for r in runs if r["name"] not in done]
     L = []
-    L.append("_Generated %s (dilatant commit %s) by `reproduction/run.sh%s` from %s; %d of %d runs finished%s._" % (
+    L.append("_Generated %s (analysis at dilatant %s) by `reproduction/run.sh%s` from %s; %d of %d runs finished%s._" % (
         time.strftime("%Y-%m-%d %H:%M"), timings.get("git_commit", "?"), " --quick" if quick else "", (os.path.relpath(out, REPO)
         if out.startswith(REPO + os.sep) else out), len(done), len(runs), (" (not yet: " + ", ".join(missing) + ")") if missing else ""))
     L.append("")
