@@ -73,6 +73,9 @@ class Phases:
 
 # Defaults of the full campaign (see reproduction/README.md "Budget" for the estimate).
 CELL_PHASES = Phases(chunk=0.05, window=0.1, spin_min=0.1, spin_max=0.4, record=0.3, frame_every=0.005)
+# With gravity the bed below the sheared top layer decelerates for a long time (the
+# mean velocity falls from Vw/2 = 2 to 1.2 m/s over the first 0.28 s): longer spin-up.
+GRAVITY_PHASES = Phases(chunk=0.05, window=0.1, spin_min=0.1, spin_max=0.8, record=0.3, frame_every=0.005)
 CHUTE_PHASES = Phases(chunk=0.05, window=0.1, spin_min=0.1, spin_max=0.5, record=0.3, frame_every=0.005)
 HOPPER_PHASES = Phases(chunk=0.05, window=0.1, spin_min=0.1, spin_max=0.3, record=0.2, frame_every=0.01)
 QUICK_CELL = Phases(chunk=0.01, window=0.01, spin_min=0.01, spin_max=0.03, record=0.02, frame_every=0.002)
@@ -86,13 +89,13 @@ HOPPER_COUNT = 20000
 HOPPER_WALL_HEIGHT = 0.12
 
 # Steady-state tolerances per series column: (column, kind, tolerance)
-#   rel: |m2 - m1| <= tol * |mean|   abs: |m2 - m1| <= tol
-# where m1, m2 are the means of the two halves of the last `window` of the series;
-# except for the "strict" columns a drift within 3 standard errors of the difference
-# (noise, from the autocorrelation time) also passes. Two consecutive passing chunk
-# ends are required.
-CELL_CHECKS = [("height", "rel", 0.002, "strict"), ("wall_mu", "abs", 0.02), ("kinetic_energy", "rel", 0.05),
-               ("mean_velocity_x", "rel", 0.03)]
+#   rel: drift <= tol * |mean|   abs: drift <= tol
+# where drift = |slope| x window of a straight line fitted to the last `window` of the
+# series; except for the "strict" columns a drift within 3 standard errors (noise,
+# from the detrended residuals and their autocorrelation time) also passes. Two
+# consecutive passing chunk ends are required.
+CELL_CHECKS = [("height", "rel", 0.002, "strict"), ("wall_mu", "abs", 0.02), ("kinetic_energy", "rel", 0.10),
+               ("mean_velocity_x", "rel", 0.05)]
 CHUTE_CHECKS = [("mean_velocity_x", "rel", 0.02, "strict"), ("kinetic_energy", "rel", 0.05),
                 ("wall_shear", "rel", 0.05)]
 HOPPER_CHECKS = [("discharge_rate", "rel", 0.10), ("kinetic_energy", "rel", 0.05),
@@ -127,15 +130,16 @@ def campaign(quick, hopper_count):
             runs.append(dict(name="shear_P%03d_I%.3f" % (P, I), exe="dilatant-shear-cell", kind="cell",
                              group="shear", sets=sets, phases=ph, target_I=I, Pw=P, Vw=round(vw, 5)))
     g = cell_keys("shear_cell_gravity")
+    gph = ph if quick else GRAVITY_PHASES
     runs.append(dict(name="gravity_hooke", exe="dilatant-shear-cell-gravity", kind="cell", group="other",
-                     sets=dict(g), phases=ph, Pw=200.0, Vw=4.0))
+                     sets=dict(g), phases=gph, Pw=200.0, Vw=4.0))
     c = cell_keys("chute")
     runs.append(dict(name="chute", exe="dilatant-chute", kind="chute", group="other", sets=c,
                      phases=(QUICK_CELL if quick else CHUTE_PHASES)))
     hertz = dict(g)
     hertz["contact.model"] = "hertz"
     runs.append(dict(name="gravity_hertz", exe="dilatant-shear-cell-gravity", kind="cell", group="hertz",
-                     sets=hertz, phases=ph, Pw=200.0, Vw=4.0))
+                     sets=hertz, phases=gph, Pw=200.0, Vw=4.0))
     if quick:
         hs = {"particles.count": 3000, "hopper.wall_height": 0.05}
     else:
@@ -243,19 +247,26 @@ def stationarity(series, checks, window, t_end=None):
             continue
         first, second = v[: len(v) // 2], v[len(v) // 2:]
         m1, m2, m = float(first.mean()), float(second.mean()), float(v.mean())
-        drift = abs(m2 - m1)
+        # Linear trend over the window: the change it makes across the window is the
+        # drift. Its noise: the standard error of the slope from the detrended
+        # residuals, inflated by their integrated autocorrelation time; a change within
+        # 3 standard errors is not evidence of a trend (quasi-static cells fluctuate by
+        # more than the tolerance over a fraction of a strain unit).
+        tv = tt[np.isfinite(series[col][sel])]
+        tc = tv - tv.mean()
+        slope = float(np.dot(tc, v - m) / np.dot(tc, tc))
+        span = float(tv[-1] - tv[0])
+        drift = abs(slope) * span
         limit = tol * abs(m) if kind == "rel" else tol
-        # The noise of the difference of the two half-window means, from the
-        # integrated autocorrelation time: a drift within 3 of its standard errors is
-        # not evidence of a trend (quasi-static cells fluctuate by more than the
-        # tolerance over a window of a fraction of a strain unit).
-        dt = float(tt[1] - tt[0])
-        tau = autocorr_time(v, dt)
-        n_eff = max(1.0, 0.5 * len(v) * dt / max(2 * tau, dt)) if math.isfinite(tau) else 1.0
-        noise = 3.0 * math.sqrt((float(first.var()) + float(second.var())) / n_eff)
+        resid = v - m - slope * tc
+        dt = float(tv[1] - tv[0])
+        tau = autocorr_time(resid, dt)
+        inflate = max(1.0, 2 * tau / dt) if math.isfinite(tau) else float(len(v))
+        se_slope = math.sqrt(float(resid.var()) * inflate / float(np.dot(tc, tc)))
+        noise = 3.0 * se_slope * span
         good = drift <= (limit if strict else max(limit, noise))
-        details[col] = dict(mean=m, first=m1, second=m2, drift=drift, limit=limit, noise_limit=noise,
-                            autocorr_time=tau, std=float(v.std()), ok=bool(good))
+        details[col] = dict(mean=m, first=m1, second=m2, drift=drift, slope=slope, limit=limit,
+                            noise_limit=noise, autocorr_time=tau, std=float(v.std()), ok=bool(good))
         ok = ok and good
     del half
     return ok, details
