@@ -223,6 +223,7 @@ class ParticleWallCell : public Scenario {
       if (sim.particles().is_free(i)) free_mass += sim.particles().mass[i];
     const double g_parallel = std::sqrt(s.gravity.x * s.gravity.x + s.gravity.y * s.gravity.y);
     const double pressure = ratio * free_mass * g_parallel / (2 * area);
+    if (!(pressure > 0)) return;  // no gravity along the walls: nothing to flow, nothing to prepare
     const auto steps = static_cast<int64_t>(std::llround(duration / dt));
     double w = 0;
     for (int64_t k = 0; k < steps; ++k) {
