@@ -99,7 +99,7 @@ def runs_table(runs, states, shear_profiles):
 
 
 def stationarity_table(runs, states):
-    lines = ["| run | checked columns: drift of the halves of the last window / limit | autocorrelation time"
+    lines = ["| run | at the end of the spin-up: drift across the last window / limit | autocorrelation time"
              " in the recording [ms] | drift within the recording window |",
              "|---|---|---|---|"]
     for r in runs:
