@@ -69,10 +69,14 @@ TEST(Restart, SigtermWritesTheFrameAndACheckpointThenResumesExactly) {
   ScratchDir dir;
   const std::string args = " " + std::string(small_cell("shear_cell")) + " --frame-every 0.002 --steps 40000";
   ASSERT_EQ(run(dir, "dilatant-shear-cell", "--out " + (dir / "a") + args).exit_code, 0);
-  // SIGTERM after 2 s, inside the ~4 s run (a signal during the packing is acted on
-  // at the first frame after it).
-  const Result stopped = run_command(dir, "/usr/bin/timeout --preserve-status -s TERM 2 " +
-                                              program_path("dilatant-shear-cell") + " --out " + (dir / "b") + args);
+  // SIGTERM once the run is under way (5 rows of series.csv, step 5000 of 40000):
+  // keyed to its progress, not to a wall-clock delay, which a fast or a loaded
+  // machine turns into a signal after the end or during the packing.
+  const std::string series = dir / "b/series.csv";
+  const Result stopped = run_command(
+      dir, "sh -c '" + program_path("dilatant-shear-cell") + " --out " + (dir / "b") + args +
+               " & pid=$!; while kill -0 $pid 2>/dev/null && [ $(cat " + series +
+               " 2>/dev/null | wc -l) -lt 6 ]; do sleep 0.02; done; kill -TERM $pid; wait $pid'");
   ASSERT_EQ(stopped.exit_code, 143) << stopped.err;
   EXPECT_NE(stopped.err.find("continue with --resume"), std::string::npos) << stopped.err;
   {  // closed before the resume: HDF5 would share this open file with later readers
