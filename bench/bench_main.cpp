@@ -38,7 +38,7 @@ std::unique_ptr<Simulation> set_up_7400(int threads, ContactModel model, double&
 // ---- contact kernel ----------------------------------------------------------
 
 // One force pass over the pair list as the step makes it: PairContacts::compute, which
-// runs pair_forces<Law, UseSimd> over the list in fixed chunks on the Scheduler.
+// runs find_touching and touching_pair_forces per fixed force task on the Scheduler.
 // Positions stay put; tangential histories are advanced (update_history = true).
 template <class Law, bool UseSimd>
 void BM_PairKernel(benchmark::State& state) {
