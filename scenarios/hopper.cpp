@@ -86,10 +86,10 @@ class Hopper : public Scenario {
     const double settle_height = std::max(insert_height, h.wall_height) + 2 * dmax;
     const double x_half = h.half_width(settle_height) + 2 * dmax;
 
-    Domain settle;
-    settle.lo = {-x_half, 0, -dmax};
-    settle.hi = {x_half, h.depth, settle_height + 2 * dmax};
-    settle.periodic = {false, true, false};
+    Domain settle_box;
+    settle_box.lo = {-x_half, 0, -dmax};
+    settle_box.hi = {x_half, h.depth, settle_height + 2 * dmax};
+    settle_box.periodic = {false, true, false};
     InsertionSpec ins;
     ins.count = run.count;
     ins.diameter_min = run.diameter_min;
@@ -98,22 +98,17 @@ class Hopper : public Scenario {
     const double cos_angle = 1 / std::sqrt(1 + h.tan_angle * h.tan_angle);
     ins.accept = [&](const Vec3d& x, double r) { return std::abs(x.x) <= h.half_width(x.z) - r / cos_angle; };
     const auto inserted =
-        insert_random({{-x_half, 0, 0}, {x_half, h.depth, insert_height}}, settle, ins);
+        insert_random({{-x_half, 0, 0}, {x_half, h.depth, insert_height}}, settle_box, ins);
 
     SimulationSettings s = run.settings;
     const double g = c.real("hopper.settle_gravity");
     s.gravity = {0, 0, -g};
-    Simulation sim(settle, {run.material}, s);
+    Simulation sim(settle_box, {run.material}, s);
     for (const ParticleInit& p : inserted) sim.add_particle(p);
     for (const Wall& w : h.walls(settle_height)) sim.add_wall(w);
     sim.add_wall(Wall::plane({0, 0, 0}, {0, 0, 1}));  // closes the outlet while settling
-    const double m_mean = run.material.density * solid_volume(run) / static_cast<double>(run.count);
-    const double v_settled = 0.01 * std::sqrt(g * run.mean_diameter);
-    for (int chunk = 0; chunk < 1000; ++chunk) {
-      sim.run(1000);
-      const double v_rms = std::sqrt(2 * sim.kinetic_energy() / (m_mean * static_cast<double>(run.count)));
-      if (chunk >= 20 && v_rms < v_settled) break;
-    }
+    settle(sim, g, run.mean_diameter, run.material.density * solid_volume(run) / static_cast<double>(run.count),
+           1000000);
 
     ScenarioSetup out;
     out.particles = snapshot(sim);

@@ -112,6 +112,17 @@ std::vector<ParticleInit> insert_random(const InsertionRegion& region, const Dom
   return out;
 }
 
+void settle(Simulation& sim, double g, double mean_diameter, double mean_mass, int64_t max_steps) {
+  const double v_settled = 0.01 * std::sqrt(g * mean_diameter);
+  const double n = static_cast<double>(sim.particles().size());
+  constexpr int64_t chunk = 1000, min_steps = 20000;
+  for (int64_t done = 0; done < max_steps; done += chunk) {
+    sim.run(chunk);
+    const double v_rms = std::sqrt(2 * sim.kinetic_energy() / (mean_mass * n));
+    if (done + chunk > min_steps && v_rms < v_settled) return;
+  }
+}
+
 double solid_volume(const std::vector<ParticleInit>& particles) {
   const double pi = 3.14159265358979323846;
   double v = 0;

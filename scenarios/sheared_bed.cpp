@@ -20,32 +20,25 @@ ShearedBed build_sheared_bed(const ShearedBedSpec& spec) {
   const double area = spec.length_x * spec.length_y;
   const double h_insert = static_cast<double>(spec.count) * v_mean / (0.25 * area);
 
-  Domain settle;
-  settle.lo = {0, 0, -dmax};
-  settle.hi = {spec.length_x, spec.length_y, h_insert + 2 * dmax};
-  settle.periodic = {true, true, false};
+  Domain settle_box;
+  settle_box.lo = {0, 0, -dmax};
+  settle_box.hi = {spec.length_x, spec.length_y, h_insert + 2 * dmax};
+  settle_box.periodic = {true, true, false};
   InsertionSpec ins;
   ins.count = spec.count;
   ins.diameter_min = dmin;
   ins.diameter_max = dmax;
   ins.seed = spec.seed;
-  const auto inserted = insert_random({{0, 0, 0}, {spec.length_x, spec.length_y, h_insert}}, settle, ins);
+  const auto inserted = insert_random({{0, 0, 0}, {spec.length_x, spec.length_y, h_insert}}, settle_box, ins);
 
   SimulationSettings s;
   s.gravity = {0, 0, -spec.settle_gravity};
   s.timestep = spec.timestep;
   s.threads = spec.threads;
-  Simulation sim(settle, {spec.material}, s);
+  Simulation sim(settle_box, {spec.material}, s);
   for (const ParticleInit& p : inserted) sim.add_particle(p);
   sim.add_wall(Wall::plane({0, 0, 0}, {0, 0, 1}));
-  // Settled when the mean speed is far below the fall speed of one diameter.
-  const double v_settled = 0.01 * std::sqrt(spec.settle_gravity * spec.mean_diameter);
-  const double m_mean = spec.material.density * v_mean;
-  for (int chunk = 0; chunk < 200; ++chunk) {
-    sim.run(1000);
-    const double v_rms = std::sqrt(2 * sim.kinetic_energy() / (m_mean * static_cast<double>(spec.count)));
-    if (chunk >= 20 && v_rms < v_settled) break;
-  }
+  settle(sim, spec.settle_gravity, spec.mean_diameter, spec.material.density * v_mean, 200000);
 
   ShearedBed bed;
   bed.particles = snapshot(sim);

@@ -31,6 +31,11 @@ struct InsertionSpec {
 std::vector<ParticleInit> insert_random(const InsertionRegion& region, const Domain& domain,
                                         const InsertionSpec& spec, const std::vector<ParticleInit>& existing = {});
 
+/// Runs a packing under gravity `g` (m/s^2) until it is at rest: the rms speed of
+/// its particles, whose mean mass is `mean_mass`, below 1 % of the speed gained
+/// falling one mean diameter, after at least 20,000 steps and at most `max_steps`.
+void settle(Simulation& sim, double g, double mean_diameter, double mean_mass, int64_t max_steps);
+
 /// Volume of the spheres in `particles` (m^3).
 double solid_volume(const std::vector<ParticleInit>& particles);
 
