@@ -14,6 +14,11 @@ template <class F>
 void for_each_array(WallContacts::State& s, F&& f) {
   f(s.shear_x), f(s.shear_y), f(s.shear_z), f(s.fx), f(s.fy), f(s.fz), f(s.px), f(s.py), f(s.pz), f(s.touching);
 }
+
+void forget_law_constants(WallContacts::State& s, std::size_t particles) {
+  s.law_constants.assign(particles * max_pair_constants, 0.0);
+  s.law_constants_ready.assign(particles, 0);
+}
 }  // namespace
 
 void WallContacts::save(BinaryWriter& w) const {
@@ -26,20 +31,28 @@ void WallContacts::load(BinaryReader& r) {
   r.value(n);
   if (n != state_.size()) throw SimulationError("checkpoint has " + std::to_string(n) + " walls, this run " +
                                                 std::to_string(state_.size()));
-  for (State& s : state_) for_each_array(s, [&](auto& v) { r.array(v); });
+  for (State& s : state_) {
+    for_each_array(s, [&](auto& v) { r.array(v); });
+    forget_law_constants(s, s.touching.size());
+  }
 }
 
 void WallContacts::resize(std::size_t walls, std::size_t particles) {
   state_.resize(walls);
-  for (State& s : state_) for_each_array(s, [&](auto& v) { v.resize(particles, 0); });
+  for (State& s : state_) {
+    for_each_array(s, [&](auto& v) { v.resize(particles, 0); });
+    forget_law_constants(s, particles);
+  }
 }
 
 void WallContacts::permute(const std::vector<std::size_t>& order) {
-  for (State& s : state_)
+  for (State& s : state_) {
     for_each_array(s, [&](auto& v) {
       auto copy = v;
       for (std::size_t n = 0; n < order.size(); ++n) v[n] = copy[order[n]];
     });
+    forget_law_constants(s, order.size());
+  }
 }
 
 void WallContacts::apply(const std::vector<Wall>& walls, const std::vector<MaterialPair>& materials,
@@ -70,11 +83,15 @@ void WallContacts::apply(const std::vector<Wall>& walls, const std::vector<Mater
     const MaterialPair& m =
         materials[static_cast<std::size_t>(p.material[n] * material_count + walls[w].material)];
     Vec3d shear{st.shear_x[n], st.shear_y[n], st.shear_z[n]};
+    double* cst = &st.law_constants[n * max_pair_constants];
     const ContactForces<double> f = with_contact_law(s.model, [&](auto law) {
       using Law = decltype(law);
-      const auto cst = Law::pair_constants(s.contact, m, r, p.mass[n]);
-      return contact_response<Law, double>(s.contact, cst.data(), m.friction, k, shear, s.timestep,
-                                           update_history);
+      if (!st.law_constants_ready[n]) {
+        const auto fresh = Law::pair_constants(s.contact, m, r, p.mass[n]);
+        for (int q = 0; q < Law::constant_count; ++q) cst[q] = fresh[static_cast<std::size_t>(q)];
+        st.law_constants_ready[n] = 1;
+      }
+      return contact_response<Law, double>(s.contact, cst, m.friction, k, shear, s.timestep, update_history);
     });
     st.shear_x[n] = shear.x, st.shear_y[n] = shear.y, st.shear_z[n] = shear.z;
     st.touching[n] = 1;

@@ -131,8 +131,17 @@ def campaign(quick, hopper_count):
                              group="shear", sets=sets, phases=ph, target_I=I, Pw=P, Vw=round(vw, 5)))
     g = cell_keys("shear_cell_gravity")
     gph = ph if quick else GRAVITY_PHASES
+    # From rest the flowing layer under the top wall forms within 0.02 s and the bed below
+    # only creeps; from the linear profile the bed decelerates for over a second
+    # (docs/reproduction.md). Both are run: the difference measures what the short
+    # spin-up leaves unconverged.
+    g["shear_cell_gravity.initial_velocity"] = "rest"
     runs.append(dict(name="gravity_hooke", exe="dilatant-shear-cell-gravity", kind="cell", group="other",
                      sets=dict(g), phases=gph, Pw=200.0, Vw=4.0))
+    linear = dict(g)
+    linear["shear_cell_gravity.initial_velocity"] = "linear"
+    runs.append(dict(name="gravity_hooke_linear", exe="dilatant-shear-cell-gravity", kind="cell", group="start",
+                     sets=linear, phases=gph, Pw=200.0, Vw=4.0))
     c = cell_keys("chute")
     runs.append(dict(name="chute", exe="dilatant-chute", kind="chute", group="other", sets=c,
                      phases=(QUICK_CELL if quick else CHUTE_PHASES)))
@@ -162,7 +171,7 @@ def campaign(quick, hopper_count):
         elif r["group"] == "shear":
             prio[r["name"]] = (1 if targets.index(r["target_I"]) == mid else 3, k)
         else:
-            prio[r["name"]] = ({"gravity_hertz": 2, "hopper": 4}[r["name"]], k)
+            prio[r["name"]] = ({"gravity_hertz": 2, "gravity_hooke_linear": 2, "hopper": 4}[r["name"]], k)
     runs.sort(key=lambda r: prio[r["name"]])
     return runs
 
@@ -487,6 +496,11 @@ def run_analysis(runs, states, args, bindir, timings):
         nrec = min(states[n]["frames_recorded"] for n in hh)
         analyze(bindir, args, files(hh), hh, os.path.join(an, "hertz"), "-%d:" % nrec, refargs, timings, "hertz")
         results["hertz"] = os.path.join(an, "hertz")
+    gs = [n for n in ("gravity_hooke", "gravity_hooke_linear") if n in done]
+    if "gravity_hooke_linear" in done:
+        nrec = min(states[n]["frames_recorded"] for n in gs)
+        analyze(bindir, args, files(gs), gs, os.path.join(an, "start"), "-%d:" % nrec, refargs, timings, "start")
+        results["start"] = os.path.join(an, "start")
     if "hopper" in done:
         nrec = states["hopper"]["frames_recorded"]
         analyze(bindir, args, files(["hopper"]), ["hopper"], os.path.join(an, "hopper"), "-%d:" % nrec,

@@ -144,13 +144,14 @@ def halves_table(an):
     return lines
 
 
-def hertz_table(an):
-    p = _profiles(os.path.join(an, "hertz", "profiles.csv"))
-    if "gravity_hooke" not in p or "gravity_hertz" not in p:
+def comparison_table(an, group, a, b, label_a, label_b):
+    """Two runs of one analysis group side by side, position by position."""
+    p = _profiles(os.path.join(an, group, "profiles.csv"))
+    if a not in p or b not in p:
         return []
-    h, z = p["gravity_hooke"], p["gravity_hertz"]
-    lines = ["| quantity | Hooke (mean over positions) | Hertz | largest difference at one position | its SE |",
-             "|---|---|---|---|---|"]
+    h, z = p[a], p[b]
+    lines = ["| quantity | %s (mean over positions) | %s | largest difference at one position | its SE |" % (
+             label_a, label_b), "|---|---|---|---|---|"]
     for k in ("phi", "mu", "I", "P"):
         diffs = []
         for ra, rb in zip(h, z):
@@ -164,7 +165,8 @@ def hertz_table(an):
 
 def timings_table(timings, states):
     lines = ["| part | wall [s] |", "|---|---|"]
-    for k in ("build", "shear", "shear_first_half", "shear_second_half", "other", "hertz", "hopper", "figures"):
+    for k in ("build", "shear", "shear_first_half", "shear_second_half", "other", "hertz", "start", "hopper",
+              "figures"):
         if k in timings:
             lines.append("| %s | %.1f |" % ("analysis " + k if k not in ("build", "figures") else k, timings[k]))
     tot = sum(s.get("wall_total", s.get("wall_spinup", 0) + s.get("wall_record", 0)) for s in states.values())
@@ -232,11 +234,20 @@ def write(out, runs, states, timings, doc_dir, quick=False):
         L.append("")
         L += sv
         L.append("")
-    hz = hertz_table(an)
+    hz = comparison_table(an, "hertz", "gravity_hooke", "gravity_hertz", "Hooke", "Hertz")
     if hz:
         L.append("### Hooke vs Hertz (shear cell with gravity)")
         L.append("")
         L += hz
+        L.append("")
+    gs = comparison_table(an, "start", "gravity_hooke", "gravity_hooke_linear", "from rest", "from the linear profile")
+    if gs:
+        L.append("### Initial velocity of the shear cell with gravity")
+        L.append("")
+        L.append("The same cell started at rest and on the linear profile 0..Vw, each averaged over its recording "
+                 "window after the same spin-up rule: the difference is what the spin-up leaves unconverged.")
+        L.append("")
+        L += gs
         L.append("")
     L.append("### Wall times")
     L.append("")

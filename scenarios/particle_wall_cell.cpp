@@ -62,6 +62,12 @@ class ParticleWallCell : public Scenario {
                "pressure Pw applied on the top wall", Range::positive());
     c.add_real(p + "wall_velocity", kind_ == CellKind::shear_cell ? 1.5 : 4.0, "m/s",
                "top wall velocity Vw along x", Range::non_negative());
+    // With gravity the shear localises under the top wall; from the linear profile the bed
+    // below takes over a second to decelerate (docs/scenarios.md), from rest it only has
+    // to creep.
+    c.add_text(p + "initial_velocity", kind_ == CellKind::shear_cell ? "linear" : "rest",
+               "velocity of the free particles at the start: 'linear' (the profile 0..Vw across the bed) or 'rest'",
+               {"linear", "rest"});
     c.add_real(p + "wall_mass", 0.0, "kg", "mass M of the top wall in its z motion; 0: its particles' mass",
                Range::non_negative());
     c.add_real(p + "wall_damping_time", 1e-3, "s",
@@ -101,6 +107,7 @@ class ParticleWallCell : public Scenario {
     spec.settle_gravity = c.real(p + "settle_gravity");
     spec.wall_velocity = kind_ == CellKind::chute ? 0.0 : c.real(p + "wall_velocity");
     spec.wall_thickness = c.real(p + "wall_thickness");
+    spec.linear_profile = kind_ != CellKind::chute && c.text(p + "initial_velocity") == "linear";
     spec.seed = run.seed;
     spec.threads = run.settings.threads;
     spec.timestep = run.settings.timestep;

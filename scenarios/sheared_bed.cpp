@@ -55,8 +55,10 @@ ShearedBed build_sheared_bed(const ShearedBedSpec& spec) {
     } else if (p.position.z > bed.top_z) {
       p.group = Group::kinematic;
       p.velocity = {spec.wall_velocity, 0, 0};
-    } else {
+    } else if (spec.linear_profile) {
       p.velocity = {spec.wall_velocity * (p.position.z - bed.bottom_z) / (bed.top_z - bed.bottom_z), 0, 0};
+    } else {
+      p.velocity = {0, 0, 0};
     }
   }
   bed.domain.lo = {0, 0, -dmax};

@@ -83,6 +83,40 @@ TEST(Executables, ShearCellGravityHertzSmoke) {
   EXPECT_NE(io::FrameReader(dir / "out/frames.h5").metadata().config.find("model = 'hertz'"), std::string::npos);
 }
 
+// The first frame (step 0) shows the start the key asks for: free particles at rest, or
+// on the linear profile (vx = Vw at the top wall, 0 at the bottom: slope Vw / height).
+TEST(Executables, ShearCellGravityStartsAtRestOrOnTheLinearProfile) {
+  for (const std::string start : {"rest", "linear"}) {
+    ScratchDir dir;
+    const Result r = run(dir, "dilatant-shear-cell-gravity",
+                         "--out " + (dir / "out") + " " + small_cell("shear_cell_gravity") +
+                             " --set shear_cell_gravity.initial_velocity=" + start + " --steps 1 --frame-every 1");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const io::FrameReader fr(dir / "out/frames.h5");
+    const io::Frame f = fr.read(fr.steps().front());
+    double vmax = 0, sxz = 0, szz = 0, zmean = 0, n = 0;
+    for (std::size_t k = 0; k < f.id.size(); ++k)
+      if (f.group[k] == io::group_free) zmean += f.position[k][2], n += 1;
+    zmean /= n;
+    for (std::size_t k = 0; k < f.id.size(); ++k) {
+      if (f.group[k] != io::group_free) continue;
+      vmax = std::max(vmax, std::abs(f.velocity[k][0]));
+      sxz += f.velocity[k][0] * (f.position[k][2] - zmean);
+      szz += (f.position[k][2] - zmean) * (f.position[k][2] - zmean);
+    }
+    if (start == "rest") {
+      EXPECT_EQ(vmax, 0.0) << "free particles move at the start";
+    } else {
+      // 4 m/s over a bed about 6 mm between the wall layers: about 700 1/s (the
+      // exact height depends on the packing; a factor 2 either way still tells a
+      // linear profile from rest).
+      EXPECT_GT(vmax, 2.0);
+      EXPECT_LE(vmax, 4.0);
+      EXPECT_GT(sxz / szz, 300.0);
+    }
+  }
+}
+
 TEST(Executables, ChuteSmokeFlowsAlongGravity) {
   ScratchDir dir;
   const Result r = run(dir, "dilatant-chute",

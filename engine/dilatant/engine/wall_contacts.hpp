@@ -34,6 +34,11 @@ class WallContacts {
     AlignedVector<double> fx, fy, fz;  // last force on the particle
     AlignedVector<double> px, py, pz;  // last contact point
     AlignedVector<char> touching;
+    // The law's constants depend only on the particle and the wall's material, so they
+    // are computed at a contact's first step and reused (not checkpointed: a restart or a
+    // reorder recomputes them, with the same bits).
+    AlignedVector<double> law_constants;  // max_pair_constants per particle
+    AlignedVector<char> law_constants_ready;
   };
   const std::vector<State>& states() const { return state_; }
 

@@ -25,6 +25,7 @@ struct ShearedBedSpec {
   double settle_gravity = 100.0;   // m/s^2, only to settle fast; the bed has none after
   double wall_velocity = 1.0;      // m/s, +x velocity of the top layer
   double wall_thickness = 2.0;     // in mean diameters, of each frozen layer
+  bool linear_profile = true;      // free particles start on the linear profile 0..Vw; false: at rest
   uint64_t seed = 1;
   int threads = 1;
   Material material;
@@ -36,7 +37,8 @@ struct ShearedBed {
   double bottom_z = 0, top_z = 0;       // m, the inner faces of the wall layers (centres)
 };
 
-/// Builds the bed (insert, settle, freeze the walls, impose a linear shear profile).
+/// Builds the bed (insert, settle, freeze the walls, start the free particles on a linear
+/// shear profile or at rest).
 ShearedBed build_sheared_bed(const ShearedBedSpec& spec);
 
 /// Tiles a bed nx by ny times in x and y: a bigger bed of the same density.
