@@ -128,22 +128,28 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
         touching_pair_forces<Law, false>(s.contact, pv, box, sv, t, count, r, s.timestep, update_history);
 
       // Sums onto this task's particles, in slot order; a j beyond the task is
-      // left for add_remote_as_j.
+      // left for add_remote_as_j. The contacts come row by row (i ascending), and no
+      // row adds to its own i as j, so i's sum is carried in registers through its row
+      // (the same additions in the same order as adding to p.fx[i] one by one).
       for (std::size_t n = pa; n < pb; ++n) p.fx[n] = p.fy[n] = p.fz[n] = p.tx[n] = p.ty[n] = p.tz[n] = 0;
-      for (std::size_t c = 0; c < count; ++c) {
+      for (std::size_t c = 0; c < count;) {
         const auto i = static_cast<std::size_t>(t.i[c]);
-        const auto j = static_cast<std::size_t>(t.j[c]);
-        const auto k = static_cast<std::size_t>(t.slot[c]);
-        p.fx[i] += r.fx[c], p.fy[i] += r.fy[c], p.fz[i] += r.fz[c];
-        p.tx[i] += r.tix[c], p.ty[i] += r.tiy[c], p.tz[i] += r.tiz[c];
-        force_x_[k] = r.fx[c], force_y_[k] = r.fy[c], force_z_[k] = r.fz[c];
-        if (j < pb) {
-          p.fx[j] -= r.fx[c], p.fy[j] -= r.fy[c], p.fz[j] -= r.fz[c];
-          p.tx[j] += r.tjx[c], p.ty[j] += r.tjy[c], p.tz[j] += r.tjz[c];
-        } else {
-          j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {{-r.fx[c], -r.fy[c], -r.fz[c]},
-                                                                     {r.tjx[c], r.tjy[c], r.tjz[c]}};
+        double fx = p.fx[i], fy = p.fy[i], fz = p.fz[i], tx = p.tx[i], ty = p.ty[i], tz = p.tz[i];
+        for (; c < count && static_cast<std::size_t>(t.i[c]) == i; ++c) {
+          const auto j = static_cast<std::size_t>(t.j[c]);
+          const auto k = static_cast<std::size_t>(t.slot[c]);
+          fx += r.fx[c], fy += r.fy[c], fz += r.fz[c];
+          tx += r.tix[c], ty += r.tiy[c], tz += r.tiz[c];
+          force_x_[k] = r.fx[c], force_y_[k] = r.fy[c], force_z_[k] = r.fz[c];
+          if (j < pb) {
+            p.fx[j] -= r.fx[c], p.fy[j] -= r.fy[c], p.fz[j] -= r.fz[c];
+            p.tx[j] += r.tjx[c], p.ty[j] += r.tjy[c], p.tz[j] += r.tjz[c];
+          } else {
+            j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {{-r.fx[c], -r.fy[c], -r.fz[c]},
+                                                                       {r.tjx[c], r.tjy[c], r.tjz[c]}};
+          }
         }
+        p.fx[i] = fx, p.fy[i] = fy, p.fz[i] = fz, p.tx[i] = tx, p.ty[i] = ty, p.tz[i] = tz;
       }
     });
   });
