@@ -28,11 +28,13 @@ constexpr std::size_t slot_chunk = 4096;
 // stays in cache; the results do not depend on which thread ran what.
 struct TaskScratch {
   AlignedVector<int32_t> slot, i, j, separated;
-  AlignedVector<double> res[9];
-  void reserve(std::size_t n) {
-    if (slot.size() >= n) return;
-    for (auto* v : {&slot, &i, &j, &separated}) v->resize(n);
-    for (auto& v : res) v.resize(n);
+  // The task's particle sums, one 64-byte line per particle (force, torque, padding):
+  // a contact's six additions to one particle touch one cache line, not six arrays.
+  AlignedVector<double> sums;
+  void reserve(std::size_t n, std::size_t particles) {
+    if (slot.size() < n)
+      for (auto* v : {&slot, &i, &j, &separated}) v->resize(n);
+    if (sums.size() < 8 * particles) sums.resize(8 * particles);
   }
 };
 
@@ -107,7 +109,7 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
       const auto sa = static_cast<std::size_t>(nl.row_start[pa]);
       const auto sb = static_cast<std::size_t>(nl.row_start[pb]);
       thread_local TaskScratch w;
-      w.reserve(sb - sa);
+      w.reserve(sb - sa, pb - pa);
       const TouchingList t{w.slot.data(), w.i.data(), w.j.data()};
       std::size_t separated = 0;
       const std::size_t count =
@@ -120,36 +122,33 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
         j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = JSide{};
         if (zero_separated && update_history) shear_x_[k] = shear_y_[k] = shear_z_[k] = 0;
       }
-      const ContactResults r{w.res[0].data(), w.res[1].data(), w.res[2].data(), w.res[3].data(), w.res[4].data(),
-                             w.res[5].data(), w.res[6].data(), w.res[7].data(), w.res[8].data()};
-      if (s.use_simd)
-        touching_pair_forces<Law, true>(s.contact, pv, box, sv, t, count, r, s.timestep, update_history);
-      else
-        touching_pair_forces<Law, false>(s.contact, pv, box, sv, t, count, r, s.timestep, update_history);
-
-      // Sums onto this task's particles, in slot order; a j beyond the task is
-      // left for add_remote_as_j. The contacts come row by row (i ascending), and no
-      // row adds to its own i as j, so i's sum is carried in registers through its row
-      // (the same additions in the same order as adding to p.fx[i] one by one).
-      for (std::size_t n = pa; n < pb; ++n) p.fx[n] = p.fy[n] = p.fz[n] = p.tx[n] = p.ty[n] = p.tz[n] = 0;
-      for (std::size_t c = 0; c < count;) {
-        const auto i = static_cast<std::size_t>(t.i[c]);
-        double fx = p.fx[i], fy = p.fy[i], fz = p.fz[i], tx = p.tx[i], ty = p.ty[i], tz = p.tz[i];
-        for (; c < count && static_cast<std::size_t>(t.i[c]) == i; ++c) {
-          const auto j = static_cast<std::size_t>(t.j[c]);
-          const auto k = static_cast<std::size_t>(t.slot[c]);
-          fx += r.fx[c], fy += r.fy[c], fz += r.fz[c];
-          tx += r.tix[c], ty += r.tiy[c], tz += r.tiz[c];
-          force_x_[k] = r.fx[c], force_y_[k] = r.fy[c], force_z_[k] = r.fz[c];
-          if (j < pb) {
-            p.fx[j] -= r.fx[c], p.fy[j] -= r.fy[c], p.fz[j] -= r.fz[c];
-            p.tx[j] += r.tjx[c], p.ty[j] += r.tjy[c], p.tz[j] += r.tjz[c];
-          } else {
-            j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {{-r.fx[c], -r.fy[c], -r.fz[c]},
-                                                                       {r.tjx[c], r.tjy[c], r.tjz[c]}};
-          }
+      // Sums onto this task's particles, in contact (slot) order: i's own row comes
+      // after the rows where it is j. A j beyond the task is left for add_remote_as_j.
+      double* sum = w.sums.data();
+      std::fill(sum, sum + 8 * (pb - pa), 0.0);
+      auto add = [&](std::size_t c, const ContactForces<double>& f) {
+        const auto k = static_cast<std::size_t>(t.slot[c]);
+        force_x_[k] = f.force.x, force_y_[k] = f.force.y, force_z_[k] = f.force.z;
+        double* si = sum + 8 * (static_cast<std::size_t>(t.i[c]) - pa);
+        si[0] += f.force.x, si[1] += f.force.y, si[2] += f.force.z;
+        si[3] += f.torque_i.x, si[4] += f.torque_i.y, si[5] += f.torque_i.z;
+        const auto j = static_cast<std::size_t>(t.j[c]);
+        if (j < pb) {
+          double* sj = sum + 8 * (j - pa);
+          sj[0] -= f.force.x, sj[1] -= f.force.y, sj[2] -= f.force.z;
+          sj[3] += f.torque_j.x, sj[4] += f.torque_j.y, sj[5] += f.torque_j.z;
+        } else {
+          j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {{-f.force.x, -f.force.y, -f.force.z},
+                                                                     {f.torque_j.x, f.torque_j.y, f.torque_j.z}};
         }
-        p.fx[i] = fx, p.fy[i] = fy, p.fz[i] = fz, p.tx[i] = tx, p.ty[i] = ty, p.tz[i] = tz;
+      };
+      if (s.use_simd)
+        touching_pair_forces<Law, true>(s.contact, pv, box, sv, t, count, add, s.timestep, update_history);
+      else
+        touching_pair_forces<Law, false>(s.contact, pv, box, sv, t, count, add, s.timestep, update_history);
+      for (std::size_t n = pa; n < pb; ++n) {
+        const double* sn = sum + 8 * (n - pa);
+        p.fx[n] = sn[0], p.fy[n] = sn[1], p.fz[n] = sn[2], p.tx[n] = sn[3], p.ty[n] = sn[4], p.tz[n] = sn[5];
       }
     });
   });

@@ -3,12 +3,14 @@
 //   find_touching:        every slot of the list: do the two spheres overlap? The
 //                         overlapping slots are compacted, in list order.
 //   touching_pair_forces: the contact law on the compacted slots only (in dense
-//                         flow about a third of the list), results stored densely.
+//                         flow about a third of the list), each result handed to a
+//                         sink in contact order.
 // Both write per-slot or per-contact results only, never per-particle ones, so
 // ranges can run concurrently and the per-particle sums stay in a fixed order.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "dilatant/kernels/contact_response.hpp"
 #include "dilatant/kernels/simd.hpp"
@@ -46,12 +48,23 @@ struct TouchingList {
   int32_t* j;
 };
 
-/// Contact results, one entry per compacted contact.
-struct ContactResults {
-  double *fx, *fy, *fz;     // on i
-  double *tix, *tiy, *tiz;  // torque on i
-  double *tjx, *tjy, *tjz;  // torque on j
-};
+/// Calls each(c + l, forces of lane l) for the lanes of a batch of contact results,
+/// in lane order (for T = double: once, for contact c). Results are consumed where
+/// they are computed, so no per-contact arrays go through memory.
+template <class T, class Each>
+DILATANT_KERNEL void for_each_lane(std::size_t c, const ContactForces<T>& f, Each&& each) {
+  if constexpr (std::is_same_v<T, double>) {
+    each(c, f);
+  } else {
+    alignas(64) double v[9][simd::width];
+    const T* parts[9] = {&f.force.x,    &f.force.y,    &f.force.z,    &f.torque_i.x, &f.torque_i.y,
+                         &f.torque_i.z, &f.torque_j.x, &f.torque_j.y, &f.torque_j.z};
+    for (int q = 0; q < 9; ++q) parts[q]->store_aligned(v[q]);
+    for (std::size_t l = 0; l < simd::width; ++l)
+      each(c + l, ContactForces<double>{{v[0][l], v[1][l], v[2][l]}, {v[3][l], v[4][l], v[5][l]},
+                                        {v[6][l], v[7][l], v[8][l]}});
+  }
+}
 
 template <class T>
 struct PairGeometry {
@@ -140,10 +153,10 @@ inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& 
   return n;
 }
 
-template <class Law, class T>
+template <class Law, class T, class Sink>
 DILATANT_KERNEL void contact_lanes(const ContactSettings& s, const PairParticleView& p, const MinimumImage& box,
-                          const PairStateView& st, const TouchingList& t, std::size_t c, const ContactResults& out,
-                          double dt, bool update_history) {
+                                   const PairStateView& st, const TouchingList& t, std::size_t c, Sink& sink,
+                                   double dt, bool update_history) {
   using L = simd::Lanes<T>;
   const int32_t* i = t.i + c;
   const int32_t* j = t.j + c;
@@ -173,23 +186,22 @@ DILATANT_KERNEL void contact_lanes(const ContactSettings& s, const PairParticleV
     L::scatter(st.shear_y, slot, shear.y);
     L::scatter(st.shear_z, slot, shear.z);
   }
-  L::store(out.fx + c, f.force.x), L::store(out.fy + c, f.force.y), L::store(out.fz + c, f.force.z);
-  L::store(out.tix + c, f.torque_i.x), L::store(out.tiy + c, f.torque_i.y), L::store(out.tiz + c, f.torque_i.z);
-  L::store(out.tjx + c, f.torque_j.x), L::store(out.tjy + c, f.torque_j.y), L::store(out.tjz + c, f.torque_j.z);
+  for_each_lane(c, f, sink);
 }
 
 /// The contact law on touching contacts [0, count): full SIMD batches, then the
 /// remainder with the scalar reference (the two agree bit for bit; tests check it).
-template <class Law, bool UseSimd>
+/// sink(c, ContactForces<double>) receives contact c's forces, for c = 0, 1, ... in order.
+template <class Law, bool UseSimd, class Sink>
 inline void touching_pair_forces(const ContactSettings& s, const PairParticleView& p, const MinimumImage& box,
-                                 const PairStateView& st, const TouchingList& t, std::size_t count,
-                                 const ContactResults& out, double dt, bool update_history) {
+                                 const PairStateView& st, const TouchingList& t, std::size_t count, Sink& sink,
+                                 double dt, bool update_history) {
   std::size_t c = 0;
   if constexpr (UseSimd) {
     for (; c + simd::width <= count; c += simd::width)
-      contact_lanes<Law, simd::Batch>(s, p, box, st, t, c, out, dt, update_history);
+      contact_lanes<Law, simd::Batch>(s, p, box, st, t, c, sink, dt, update_history);
   }
-  for (; c < count; ++c) contact_lanes<Law, double>(s, p, box, st, t, c, out, dt, update_history);
+  for (; c < count; ++c) contact_lanes<Law, double>(s, p, box, st, t, c, sink, dt, update_history);
 }
 
 }  // namespace dilatant
