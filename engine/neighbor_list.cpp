@@ -51,18 +51,32 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
       for (int64_t m = row_start[a]; m < row_start[a + 1]; ++m) i[static_cast<std::size_t>(m)] = static_cast<int32_t>(a);
   });
 
-  // Transpose: for each particle, its pairs as j, in increasing pair order.
+  // Transpose: for each particle, its pairs as j, in increasing pair order. Counted
+  // and filled in parallel (integer atomics: the counts are exact whatever the
+  // interleaving), then each column sorted, which gives the serial order back.
   column_start.assign(n + 1, 0);
-  for (std::size_t k = 0; k < pairs; ++k) ++column_start[static_cast<std::size_t>(j[k]) + 1];
+  s.for_chunks(pairs, pair_chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k)
+      __atomic_fetch_add(&column_start[static_cast<std::size_t>(j[k]) + 1], 1, __ATOMIC_RELAXED);
+  });
   for (std::size_t a = 0; a < n; ++a) column_start[a + 1] += column_start[a];
   column_slots.resize(pairs);
   column_of_slot.resize(pairs);
   std::vector<int64_t> fill(column_start.begin(), column_start.end() - 1);
-  for (std::size_t k = 0; k < pairs; ++k) {
-    const auto m = static_cast<std::size_t>(fill[static_cast<std::size_t>(j[k])]++);
-    column_slots[m] = static_cast<int32_t>(k);
-    column_of_slot[k] = static_cast<int32_t>(m);
-  }
+  s.for_chunks(pairs, pair_chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const int64_t m = __atomic_fetch_add(&fill[static_cast<std::size_t>(j[k])], 1, __ATOMIC_RELAXED);
+      column_slots[static_cast<std::size_t>(m)] = static_cast<int32_t>(k);
+    }
+  });
+  s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t a = begin; a < end; ++a) {
+      const auto first = column_slots.begin() + column_start[a], last = column_slots.begin() + column_start[a + 1];
+      std::sort(first, last);
+      for (auto m = column_start[a]; m < column_start[a + 1]; ++m)
+        column_of_slot[static_cast<std::size_t>(column_slots[static_cast<std::size_t>(m)])] = static_cast<int32_t>(m);
+    }
+  });
 
   task_start.assign(1, 0);
   for (std::size_t a = 0; a < n; ++a)
@@ -73,18 +87,24 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   // Columns are in slot order, i.e. by increasing i: the pairs whose i lies in an
   // earlier task than n come first.
   column_remote_end.resize(n);
-  for (std::size_t t = 0; t + 1 < task_start.size(); ++t) {
+  s.for_chunks(task_start.size() - 1, 1, [&](std::size_t t, std::size_t) {
     const int64_t first_slot = row_start[task_start[t]];
     for (std::size_t a = task_start[t]; a < task_start[t + 1]; ++a) {
       int64_t m = column_start[a];
       while (m < column_start[a + 1] && column_slots[static_cast<std::size_t>(m)] < first_slot) ++m;
       column_remote_end[a] = m;
     }
-  }
+  });
 
-  x0_.assign(p.x.begin(), p.x.end());
-  y0_.assign(p.y.begin(), p.y.end());
-  z0_.assign(p.z.begin(), p.z.end());
+  x0_.resize(n), y0_.resize(n), z0_.resize(n);
+  s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
+    std::copy(p.x.begin() + static_cast<std::ptrdiff_t>(begin), p.x.begin() + static_cast<std::ptrdiff_t>(end),
+              x0_.begin() + static_cast<std::ptrdiff_t>(begin));
+    std::copy(p.y.begin() + static_cast<std::ptrdiff_t>(begin), p.y.begin() + static_cast<std::ptrdiff_t>(end),
+              y0_.begin() + static_cast<std::ptrdiff_t>(begin));
+    std::copy(p.z.begin() + static_cast<std::ptrdiff_t>(begin), p.z.begin() + static_cast<std::ptrdiff_t>(end),
+              z0_.begin() + static_cast<std::ptrdiff_t>(begin));
+  });
   skin_ = skin;
   ++builds_;
 }

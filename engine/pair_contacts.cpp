@@ -45,15 +45,19 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const s
                          const std::vector<CarriedHistory>& carried, const std::vector<int64_t>& index_of_id,
                          Scheduler& sched) {
   const std::size_t n = nl.pair_count();
-  for (auto* v : {&friction_, &shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) v->assign(n, 0.0);
-  j_side_.assign(n, JSide{});
-  flag_.assign(n, 0);
+  // Resized (only growth is zeroed, serially), then every slot set in the parallel loop.
+  for (auto* v : {&friction_, &shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) v->resize(n);
+  j_side_.resize(n);
+  flag_.resize(n);
 
   with_contact_law(s.model, [&](auto law) {
     using Law = decltype(law);
-    for (int c = 0; c < max_pair_constants; ++c) constants_[c].assign(c < Law::constant_count ? n : 0, 0.0);
+    for (int c = 0; c < max_pair_constants; ++c) constants_[c].resize(c < Law::constant_count ? n : 0);
     sched.for_chunks(n, slot_chunk, [&](std::size_t begin, std::size_t end) {
       for (std::size_t k = begin; k < end; ++k) {
+        shear_x_[k] = shear_y_[k] = shear_z_[k] = force_x_[k] = force_y_[k] = force_z_[k] = 0;
+        j_side_[k] = JSide{};
+        flag_[k] = 0;
         const auto a = static_cast<std::size_t>(nl.i[k]);
         const auto b = static_cast<std::size_t>(nl.j[k]);
         const MaterialPair& m = materials[static_cast<std::size_t>(p.material[a] * material_count + p.material[b])];

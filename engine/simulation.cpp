@@ -101,11 +101,13 @@ void Simulation::setup() {
 
 void Simulation::rebuild(bool reorder) {
   std::vector<CarriedHistory> carried = pairs_.touching_histories(neighbors_, store_);
-  for (std::size_t n = 0; n < store_.size(); ++n) {
-    store_.x[n] = domain_.wrap(0, store_.x[n]);
-    store_.y[n] = domain_.wrap(1, store_.y[n]);
-    store_.z[n] = domain_.wrap(2, store_.z[n]);
-  }
+  scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t n = begin; n < end; ++n) {
+      store_.x[n] = domain_.wrap(0, store_.x[n]);
+      store_.y[n] = domain_.wrap(1, store_.y[n]);
+      store_.z[n] = domain_.wrap(2, store_.z[n]);
+    }
+  });
   check_health("neighbour rebuild");
   const double rmax = store_.size() ? *std::max_element(store_.radius.begin(), store_.radius.end()) : 0.0;
   const double cell = 2 * rmax + settings_.skin;
