@@ -73,10 +73,12 @@ class Phases:
 
 # Defaults of the full campaign (see reproduction/README.md "Budget" for the estimate).
 CELL_PHASES = Phases(chunk=0.05, window=0.1, spin_min=0.1, spin_max=0.4, record=0.3, frame_every=0.005)
-# With gravity the bed below the sheared top layer decelerates for a long time (the
-# mean velocity falls from Vw/2 = 2 to 1.2 m/s over the first 0.28 s): longer spin-up.
+# With gravity the bed below the flowing layer creeps and takes long to settle (from
+# the linear profile the mean velocity falls from Vw/2 = 2 to 1.2 m/s over the first
+# 0.28 s and is still falling at 1.1 s): longer spin-up. The chute accelerates for
+# about 0.7 s (mean vx 0.16 m/s at 23 ms, 0.40 at 0.5 s, 0.42 at 0.7 s).
 GRAVITY_PHASES = Phases(chunk=0.05, window=0.1, spin_min=0.1, spin_max=0.8, record=0.3, frame_every=0.005)
-CHUTE_PHASES = Phases(chunk=0.05, window=0.1, spin_min=0.1, spin_max=0.5, record=0.3, frame_every=0.005)
+CHUTE_PHASES = Phases(chunk=0.05, window=0.1, spin_min=0.1, spin_max=0.8, record=0.3, frame_every=0.005)
 HOPPER_PHASES = Phases(chunk=0.05, window=0.1, spin_min=0.1, spin_max=0.3, record=0.2, frame_every=0.01)
 QUICK_CELL = Phases(chunk=0.01, window=0.01, spin_min=0.01, spin_max=0.03, record=0.02, frame_every=0.002)
 QUICK_HOPPER = Phases(chunk=0.01, window=0.01, spin_min=0.01, spin_max=0.03, record=0.02, frame_every=0.002)
