@@ -4,6 +4,7 @@ add_library(dilatant_engine STATIC
   pair_contacts.cpp
   particle_store.cpp
   simulation.cpp
+  triangle_mesh.cpp
   wall.cpp
   wall_contacts.cpp)
 target_include_directories(dilatant_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

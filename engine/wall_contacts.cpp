@@ -60,12 +60,31 @@ void WallContacts::apply(const std::vector<Wall>& walls, const std::vector<Mater
                          bool update_history, Vec3d& force, Vec3d& torque) {
   const Vec3d x = p.position(n);
   const double r = p.radius[n];
+  // Contacts already made with mesh triangles: a second triangle of the same mesh
+  // reaching the same point (the projection exactly on a shared edge or vertex) is
+  // the same contact.
+  constexpr int max_mesh_contacts = 8;
+  Vec3d mesh_point[max_mesh_contacts];
+  int mesh_of[max_mesh_contacts];
+  int mesh_contacts = 0;
+  const double same_point_sq = 1e-18 * r * r;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     State& st = state_[w];
-    const Vec3d c = walls[w].closest_point(x);
+    const Wall::Closest closest = walls[w].closest(x);
+    const Vec3d c = closest.point;
     const Vec3d d = x - c;
     const double dsq = dot(d, d);
-    if (!(dsq < r * r)) {
+    bool counted = closest.active;
+    if (counted && walls[w].mesh >= 0 && dsq < r * r) {
+      for (int q = 0; q < mesh_contacts; ++q)
+        if (mesh_of[q] == walls[w].mesh && dot(c - mesh_point[q], c - mesh_point[q]) <= same_point_sq)
+          counted = false;
+      if (counted && mesh_contacts < max_mesh_contacts) {
+        mesh_point[mesh_contacts] = c;
+        mesh_of[mesh_contacts++] = walls[w].mesh;
+      }
+    }
+    if (!counted || !(dsq < r * r)) {
       st.touching[n] = 0;
       st.shear_x[n] = st.shear_y[n] = st.shear_z[n] = 0;
       st.fx[n] = st.fy[n] = st.fz[n] = 0;

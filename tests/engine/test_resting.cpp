@@ -13,6 +13,7 @@
 #include <cmath>
 #include <string>
 
+#include "dilatant/engine/triangle_mesh.hpp"
 #include "physics_support.hpp"
 
 namespace {
@@ -32,7 +33,36 @@ dilatant::Domain box() {
   return d;
 }
 
-enum class Support { plane, rectangle, triangle, frozen_particle };
+enum class Support { plane, rectangle, triangle, frozen_particle, flat_mesh, vertex_fan, ridge };
+
+// A square of two triangles whose diagonal passes 7 nm from the sphere's centre
+// line (closer than sqrt(2 r overlap) = 0.4 um: the sphere also overlaps the diagonal
+// edge, by nearly as much as the face below it), and a
+// fan of six triangles meeting exactly under the sphere; and a roof of four
+// triangles (slopes of 27 degrees) whose ridge, along x, is under the sphere: both
+// slopes reach the ridge, which is one edge and one contact.
+std::vector<dilatant::Wall> mesh_support(Support support) {
+  using Tri = std::array<Vec3d, 3>;
+  std::vector<Tri> t;
+  if (support == Support::flat_mesh) {
+    const Vec3d a{c - 2e-3, c - 2e-3 + 1e-8, c}, b{c + 2e-3, c - 2e-3 + 1e-8, c}, d{c - 2e-3, c + 2e-3 + 1e-8, c},
+        e{c + 2e-3, c + 2e-3 + 1e-8, c};
+    t = {Tri{a, b, e}, Tri{a, e, d}};
+  } else if (support == Support::ridge) {
+    const Vec3d r0{c - 2e-3, c, c}, r1{c + 2e-3, c, c};
+    const Vec3d l0{c - 2e-3, c - 2e-3, c - 1e-3}, l1{c + 2e-3, c - 2e-3, c - 1e-3};
+    const Vec3d q0{c - 2e-3, c + 2e-3, c - 1e-3}, q1{c + 2e-3, c + 2e-3, c - 1e-3};
+    t = {Tri{r0, l0, l1}, Tri{r0, l1, r1}, Tri{r0, r1, q1}, Tri{r0, q1, q0}};
+  } else {
+    const double pi = 3.14159265358979323846;
+    for (int k = 0; k < 6; ++k) {
+      const Vec3d p{c + 2e-3 * std::cos(pi * k / 3), c + 2e-3 * std::sin(pi * k / 3), c};
+      const Vec3d q{c + 2e-3 * std::cos(pi * (k + 1) / 3), c + 2e-3 * std::sin(pi * (k + 1) / 3), c};
+      t.push_back(Tri{Vec3d{c, c, c}, p, q});
+    }
+  }
+  return dilatant::triangle_mesh(t, 0);
+}
 
 // Returns the final overlap with the support.
 double settle(Support support, dilatant::ContactModel model, Vec3d* final_velocity) {
@@ -54,6 +84,11 @@ double settle(Support support, dilatant::ContactModel model, Vec3d* final_veloci
     case Support::frozen_particle:
       sim.add_particle({2, {c, c, c}, {0, 0, 0}, {0, 0, 0}, radius, 0, Group::kinematic});
       break;
+    case Support::flat_mesh:
+    case Support::vertex_fan:
+    case Support::ridge:
+      for (const dilatant::Wall& w : mesh_support(support)) sim.add_wall(w);
+      break;
   }
   sim.run(2000);
   const std::size_t n = sim.index_of(1);
@@ -65,9 +100,11 @@ double settle(Support support, dilatant::ContactModel model, Vec3d* final_veloci
 TEST(Resting, HookeOverlapIsWeightOverStiffness) {
   const dilatant::MaterialPair mp = dilatant::combine(dtest::table1(), dtest::table1());
   const double m = dtest::sphere_mass(radius);
-  for (Support support : {Support::plane, Support::rectangle, Support::triangle, Support::frozen_particle}) {
+  for (Support support : {Support::plane, Support::rectangle, Support::triangle, Support::frozen_particle,
+                          Support::flat_mesh, Support::vertex_fan, Support::ridge}) {
     SCOPED_TRACE(static_cast<int>(support));
-    // R* = r against a wall, r/2 against an equal frozen particle; m* = m both times.
+    // A flat mesh is a plane: counting the diagonal edge or the shared vertex as
+    // contacts too would halve the overlap or worse. R* = r against a wall, r/2 against an equal frozen particle; m* = m both times.
     const double reff = support == Support::frozen_particle ? 0.5 * radius : radius;
     const double kn = dilatant::Hooke::pair_constants(dtest::table1_settings().contact, mp, reff, m)[0];
     EXPECT_TRUE(dtest::matches_printed(kn, support == Support::frozen_particle ? 2.3292e4 : 3.0734e4, 5));

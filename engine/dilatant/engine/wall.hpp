@@ -21,6 +21,13 @@ struct Wall {
                             // plane, LIGGGHTS `shear`, has translates = false)
   int material = 0;
   std::string name;
+  // Triangles of one mesh (triangle_mesh.hpp): the mesh they belong to (-1: none) and
+  // the features that do not make contacts, bit k for edge k (0: a-b, 1: b-c, 2: c-a)
+  // and bit 3 + k for corner k (a, b, c). An edge shared by two coplanar triangles,
+  // or a corner inside a flat region, is part of the surface, not a feature; an edge
+  // or corner shared otherwise makes contacts in one triangle only.
+  int mesh = -1;
+  unsigned inactive = 0;
 
   static Wall plane(const Vec3d& point, const Vec3d& normal, int material = 0);
   static Wall triangle(const Vec3d& a, const Vec3d& b, const Vec3d& c, int material = 0);
@@ -28,6 +35,14 @@ struct Wall {
 
   /// Closest point of the wall to p.
   Vec3d closest_point(const Vec3d& p) const;
+
+  /// The closest point and whether it may make a contact (false on an inactive
+  /// edge or corner of a mesh triangle).
+  struct Closest {
+    Vec3d point;
+    bool active;
+  };
+  Closest closest(const Vec3d& p) const;
 };
 
 }  // namespace dilatant
