@@ -78,10 +78,15 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
     }
   });
 
+  // Tasks of whole rows, cut where the running slot count passes t * pairs / tasks.
+  const std::size_t tasks =
+      std::max<std::size_t>(1, (pairs + task_slots * task_multiple - 1) / (task_slots * task_multiple)) * task_multiple;
   task_start.assign(1, 0);
-  for (std::size_t a = 0; a < n; ++a)
-    if (static_cast<std::size_t>(row_start[a + 1] - row_start[task_start.back()]) >= task_slots)
+  for (std::size_t a = 0; a < n; ++a) {
+    const auto cut = static_cast<int64_t>(pairs * task_start.size() / tasks);
+    if (row_start[a + 1] >= cut && row_start[a + 1] > row_start[task_start.back()] && a + 1 < n)
       task_start.push_back(a + 1);
+  }
   if (task_start.back() != n) task_start.push_back(n);
 
   // Columns are in slot order, i.e. by increasing i: the pairs whose i lies in an

@@ -36,9 +36,12 @@ class NeighborList {
   std::size_t pair_count() const { return i.size(); }
   std::size_t builds() const { return builds_; }
 
-  /// Pair slots per force task, about; tasks are whole rows (see task_start). Large
-  /// enough that most pairs have both particles in one task (see column_remote_end).
+  /// Pair slots per force task, at most about; tasks are whole rows (see task_start).
+  /// Large enough that most pairs have both particles in one task (see
+  /// column_remote_end). The task count is rounded up to a multiple of
+  /// task_multiple, so that 2 or 4 threads get equal shares of a small system.
   static constexpr std::size_t task_slots = 4096;
+  static constexpr std::size_t task_multiple = 4;
 
   AlignedVector<int32_t> i, j;       // slot k pairs particles i[k] < j[k]
   std::vector<int64_t> row_start;    // slots of particle n as i: [row_start[n], row_start[n+1])
@@ -48,7 +51,7 @@ class NeighborList {
   std::vector<int64_t> column_remote_end;  // column entries of n from earlier tasks:
                                            // [column_start[n], column_remote_end[n])
   std::vector<std::size_t> task_start;  // particle ranges [task_start[t], task_start[t+1]) of
-                                        // about task_slots slots each; fixed by the list alone
+                                        // about equal slot counts; fixed by the list alone
 
  private:
   double skin_ = 0;
