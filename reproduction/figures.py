@@ -46,7 +46,8 @@ def load_fits(path):
 
 
 def mu_model(I, mu_s, mu_2, I_0):
-    return mu_s + (mu_2 - mu_s) / (I_0 / I + 1)
+    # written as I / (I_0 + I): the same curve, and mu_s at I = 0 without a division by zero
+    return mu_s + (mu_2 - mu_s) * I / (I_0 + I)
 
 
 def label_of(name):
@@ -175,22 +176,30 @@ def main():
         axs[0].legend(fontsize=6)
         save(fig, os.path.join(a.figdir, "fig4_mu_I.png"))
 
-    if "gravity_hooke" in hertz and "gravity_hertz" in hertz:
+    def compare_profiles(profiles, runs, title, path):
+        """phi, mu and I across the bed for two runs of one analysis group."""
         fig, axs = plt.subplots(1, 3, figsize=(9.0, 3.2), dpi=DPI)
-        fig.suptitle("Shear cell with gravity: Hooke vs Hertz profiles", fontsize=9)
+        fig.suptitle(title, fontsize=9)
         for ax, key in zip(axs, ("phi", "mu", "I")):
-            for n, st in (("gravity_hooke", "o-"), ("gravity_hertz", "s--")):
-                d = hertz[n]
-                ax.errorbar(d["z"] * 1e3, d[key], yerr=d[key + "_se"], fmt=st, ms=3, lw=0.8,
-                            label=n.split("_")[1])
+            for (n, label), st in zip(runs, ("o-", "s--")):
+                d = profiles[n]
+                ax.errorbar(d["z"] * 1e3, d[key], yerr=d[key + "_se"], fmt=st, ms=3, lw=0.8, label=label)
             ax.set_xlabel("z [mm]", fontsize=8)
             ax.set_ylabel(key, fontsize=8)
             ax.tick_params(labelsize=7)
             ax.grid(alpha=0.3, lw=0.5)
         axs[2].set_yscale("log")
         axs[0].legend(fontsize=7)
-        save(fig, os.path.join(a.figdir, "hooke_hertz.png"))
+        save(fig, path)
 
+    if "gravity_hooke" in hertz and "gravity_hertz" in hertz:
+        compare_profiles(hertz, (("gravity_hooke", "hooke"), ("gravity_hertz", "hertz")),
+                         "Shear cell with gravity: Hooke vs Hertz profiles", os.path.join(a.figdir, "hooke_hertz.png"))
+    start = read_profiles(os.path.join(an, "start", "profiles.csv"))
+    if "gravity_hooke" in start and "gravity_hooke_linear" in start:
+        compare_profiles(start, (("gravity_hooke", "from rest"), ("gravity_hooke_linear", "from the linear profile")),
+                         "Shear cell with gravity: the two starts after the same spin-up rule",
+                         os.path.join(a.figdir, "gravity_start.png"))
 
 if __name__ == "__main__":
     main()
