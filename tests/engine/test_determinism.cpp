@@ -45,7 +45,8 @@ struct BedRun {
   double seconds;
 };
 
-BedRun run_bed(int threads, int64_t steps) {
+// Runs `steps` steps in calls of `per_call` steps (0: one call).
+BedRun run_bed(int threads, int64_t steps, int64_t per_call = 0) {
   dilatant::Domain d;
   d.lo = {0, 0, -1e-3};
   d.hi = {nx * spacing, ny * spacing, nz * plane_gap + 1e-3};
@@ -100,7 +101,8 @@ BedRun run_bed(int threads, int64_t steps) {
     ++id;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  sim.run(steps);
+  if (per_call <= 0) per_call = steps;
+  for (int64_t done = 0; done < steps; done += per_call) sim.run(std::min(per_call, steps - done));
   const auto t1 = std::chrono::steady_clock::now();
   BedRun out;
   out.seconds = std::chrono::duration<double>(t1 - t0).count();
@@ -144,6 +146,19 @@ TEST(Determinism, ShearedBed7400ThreadsAndRerun) {
     EXPECT_EQ(k, one.bytes.size()) << "first difference: particle id " << k / 9 << ", field " << k % 9 << ": "
                                    << one.bytes[k < one.bytes.size() ? k : 0] << " vs "
                                    << other.bytes[k < one.bytes.size() ? k : 0];
+  }
+}
+
+// Inside one run() call the second half kick and the next step's drift share a
+// pass; one step per call never does. The two must give the same bytes.
+TEST(Determinism, OneCallAndStepByStepAgree) {
+  const int64_t steps = 300;
+  const BedRun together = run_bed(1, steps);
+  const BedRun step_by_step = run_bed(1, steps, 1);
+  const BedRun in_sevens = run_bed(2, steps, 7);
+  for (const BedRun* other : {&step_by_step, &in_sevens}) {
+    const std::size_t k = first_difference(together, *other);
+    EXPECT_EQ(k, together.bytes.size()) << "first difference: particle id " << k / 9 << ", field " << k % 9;
   }
 }
 
