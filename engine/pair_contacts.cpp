@@ -4,10 +4,12 @@
 
 namespace dilatant {
 
-std::vector<CarriedHistory> PairContacts::touching_histories(const NeighborList& nl, const ParticleStore& p) const {
+std::vector<CarriedHistory> PairContacts::touching_histories(const NeighborList& nl, const ParticleStore& p,
+                                                             HistoryMode mode) const {
+  const bool keep_separated = mode == HistoryMode::keep_until_rebuild;
   std::vector<CarriedHistory> out;
   for (std::size_t k = 0; k < size(); ++k)
-    if (touching(k))
+    if (touching(k) || (keep_separated && (shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0)))
       out.push_back({p.id[static_cast<std::size_t>(nl.i[k])], p.id[static_cast<std::size_t>(nl.j[k])], shear(k)});
   return out;
 }
@@ -40,8 +42,8 @@ struct TaskScratch {
 
 }  // namespace
 
-void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const std::vector<MaterialPair>& materials,
-                         int material_count, const PairForceSettings& s,
+void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
+                         const std::vector<MaterialPair>& materials, int material_count, const PairForceSettings& s,
                          const std::vector<CarriedHistory>& carried, const std::vector<int64_t>& index_of_id,
                          Scheduler& sched) {
   const std::size_t n = nl.pair_count();
@@ -76,6 +78,9 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const s
     const auto it = std::lower_bound(first, last, b);
     return (it != last && *it == b) ? static_cast<int64_t>(it - nl.j.begin()) : -1;
   };
+  const PairParticleView pv{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
+                            p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data()};
+  const bool only_overlapping = s.contact.history == HistoryMode::keep_until_rebuild;
   sched.for_chunks(carried.size(), slot_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c) {
       const CarriedHistory& h = carried[c];
@@ -85,8 +90,10 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const s
       const bool same_order = a < b;
       const int64_t k = same_order ? find_in_row(static_cast<std::size_t>(a), b) : find_in_row(static_cast<std::size_t>(b), a);
       if (k < 0) continue;  // cannot happen for a touching pair: it lies within the skin
-      const double sign = same_order ? 1.0 : -1.0;
       const auto kk = static_cast<std::size_t>(k);
+      // The same overlap test as find_touching's.
+      if (only_overlapping && detail::overlap_bits<double>(pv, box, nl.i.data(), nl.j.data(), kk) == 0) continue;
+      const double sign = same_order ? 1.0 : -1.0;
       shear_x_[kk] = sign * h.shear.x;
       shear_y_[kk] = sign * h.shear.y;
       shear_z_[kk] = sign * h.shear.z;

@@ -119,20 +119,20 @@ TEST(LiggghtsAgreement, BedRidingSlidingWall500Steps) {
 }
 
 // A bed at rest when the plane starts sliding: Coulomb-limited wall contacts and
-// a shock through the bed (|dv| up to 0.2 m/s). Up to step 380 the codes agree to
-// about 1e-16 m. LIGGGHTS rebuilds its list at step 384, and there it keeps the
-// history of some pairs that had separated earlier but not of others (we measured
-// one that separated 8 steps before the rebuild kept, one 73 steps before dropped),
-// a rule we do not reproduce: dilatant keeps exactly the pairs touching at the last
-// evaluation. The final state then differs by 2.6e-9 m (3e-6 d); the second bound
-// guards against regressions, not an agreement claim (see tests/data/liggghts/README.md).
+// a shock through the bed (|dv| up to 0.2 m/s). LIGGGHTS rebuilds its list at step
+// 384; there it keeps the history of a pair that separated earlier only if the pair
+// overlaps again in the rebuild step's positions (fix_contact_history.cpp stores every
+// pair whose contact flag is set, neigh_gran.cpp restores those that overlap), and
+// drops that of a pair touching at the last evaluation that no longer overlaps.
+// dilatant's keep_until_rebuild does the same; before it did, the final state differed
+// by 2.6e-9 m (3e-6 d); measured now: 8.6e-16 m. Both checks use issue 2's bound.
 TEST(LiggghtsAgreement, WallStartsSlidingUnderBed) {
   const DumpFrame initial = read_dump(data_dir + "onset/initial.dump");
   Simulation sim = make_simulation(initial, HistoryMode::keep_until_rebuild);
   sim.run(380);
   EXPECT_LT(max_position_error(sim, read_dump(data_dir + "onset/step380.dump")), agreement);
   sim.run(120);
-  EXPECT_LT(max_position_error(sim, read_dump(data_dir + "onset/final.dump")), 1e-5 * mean_diameter);
+  EXPECT_LT(max_position_error(sim, read_dump(data_dir + "onset/final.dump")), agreement);
 }
 
 }  // namespace

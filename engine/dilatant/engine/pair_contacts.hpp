@@ -33,14 +33,22 @@ struct PairForceSettings {
 
 class PairContacts {
  public:
-  /// The histories of pairs that touched at the last force evaluation (by id).
-  std::vector<CarriedHistory> touching_histories(const NeighborList& nl, const ParticleStore& p) const;
+  /// The histories to carry across a rebuild (by id): the pairs that touched at the
+  /// last force evaluation; with keep_until_rebuild also those that touched since the
+  /// last rebuild and kept a non-zero shear after separating (LIGGGHTS 3.8 stores every
+  /// pair whose contact flag is set).
+  std::vector<CarriedHistory> touching_histories(const NeighborList& nl, const ParticleStore& p,
+                                                 HistoryMode mode) const;
 
   /// Sizes the state for a freshly built list, computes each pair's law constants and
-  /// restores the carried histories. `index_of_id` maps ids to current indices.
-  void adopt(const NeighborList& nl, const ParticleStore& p, const std::vector<MaterialPair>& materials,
-             int material_count, const PairForceSettings& s, const std::vector<CarriedHistory>& carried,
-             const std::vector<int64_t>& index_of_id, Scheduler& sched);
+  /// restores the carried histories. `index_of_id` maps ids to current indices. With
+  /// keep_until_rebuild a history is restored only if the pair overlaps in the current
+  /// positions, as LIGGGHTS 3.8's neighbour build does (neigh_gran.cpp); others start
+  /// from zero.
+  void adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
+             const std::vector<MaterialPair>& materials, int material_count, const PairForceSettings& s,
+             const std::vector<CarriedHistory>& carried, const std::vector<int64_t>& index_of_id,
+             Scheduler& sched);
 
   /// Evaluates every touching pair. Each particle's contacts with partners in its
   /// own task are summed into p.f and p.t (overwritten first), in slot order; what a

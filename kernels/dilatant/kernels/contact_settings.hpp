@@ -5,7 +5,8 @@ namespace dilatant {
 /// What happens to the tangential history of a pair that separates.
 enum class HistoryMode {
   zero_on_separation,  // LAMMPS: shear is zeroed as soon as the pair stops touching
-  keep_until_rebuild,  // LIGGGHTS 3.5-3.8: kept until the next neighbour rebuild
+  keep_until_rebuild,  // LIGGGHTS 3.8: kept (frozen) after separating; a neighbour rebuild keeps
+                       // it only for pairs that overlap at that moment
 };
 
 struct ContactSettings {
