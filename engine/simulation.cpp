@@ -92,7 +92,7 @@ void Simulation::setup() {
   update_index_of_id();
   wall_contacts_.resize(walls_.size(), store_.size());
   rebuild(true);
-  compute_forces(false, AfterForce::nothing);
+  compute_forces(false, false);
   // The rebuild's health check cannot see overlaps yet (no contact has been
   // evaluated); check the initial state now that it has.
   check_health("set-up");
@@ -125,37 +125,25 @@ void Simulation::rebuild(bool reorder) {
                index_of_id_, scheduler_);
 }
 
-bool Simulation::compute_forces(bool update_history, AfterForce after) {
+void Simulation::compute_forces(bool update_history, bool final_kick) {
   pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, scheduler_);
   const Vec3d g = settings_.gravity;
   const int nmat = static_cast<int>(materials_.size());
-  const double dt = settings_.timestep;
-  ParticleStore& p = store_;
-  std::vector<char> moved((p.size() + particle_chunk - 1) / particle_chunk, 0);
-  scheduler_.for_chunks(p.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
+  scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {
-      Vec3d f = p.force(n), t = p.torque(n);
+      Vec3d f = store_.force(n), t = store_.torque(n);
       pairs_.add_remote_as_j(neighbors_, n, f, t);
-      if (p.is_free(n)) {
-        const double m = p.mass[n];
+      if (store_.is_free(n)) {
+        const double m = store_.mass[n];
         f.x += m * g.x, f.y += m * g.y, f.z += m * g.z;
         if (!walls_.empty())
-          wall_contacts_.apply(walls_, material_pairs_, nmat, pair_settings_, p, n, update_history, f, t);
+          wall_contacts_.apply(walls_, material_pairs_, nmat, pair_settings_, store_, n, update_history, f, t);
       }
-      p.fx[n] = f.x, p.fy[n] = f.y, p.fz[n] = f.z;
-      p.tx[n] = t.x, p.ty[n] = t.y, p.tz[n] = t.z;
-      if (after == AfterForce::nothing) continue;
-      kick(p, kick_v_.data(), kick_w_.data(), n);
-      if (after == AfterForce::kick) continue;
-      kick(p, kick_v_.data(), kick_w_.data(), n);
-      p.x[n] += dt * p.vx[n], p.y[n] += dt * p.vy[n], p.z[n] += dt * p.vz[n];
+      store_.fx[n] = f.x, store_.fy[n] = f.y, store_.fz[n] = f.z;
+      store_.tx[n] = t.x, store_.ty[n] = t.y, store_.tz[n] = t.z;
+      if (final_kick) kick(store_, kick_v_.data(), kick_w_.data(), n);
     }
-    if (after == AfterForce::kick_and_next_drift)
-      moved[begin / particle_chunk] = neighbors_.moved_beyond_half_skin(p, begin, end);
   });
-  if (after != AfterForce::kick_and_next_drift) return false;
-  translate_walls();
-  return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
 }
 
 bool Simulation::initial_integrate() {
@@ -169,34 +157,23 @@ bool Simulation::initial_integrate() {
     }
     moved[begin / particle_chunk] = neighbors_.moved_beyond_half_skin(p, begin, end);
   });
-  translate_walls();
-  return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
-}
-
-void Simulation::translate_walls() {
   for (Wall& w : walls_)
-    if (w.translates) w.origin = w.origin + settings_.timestep * w.velocity;
+    if (w.translates) w.origin = w.origin + dt * w.velocity;
+  return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
 }
 
 void Simulation::run(int64_t steps) {
   setup();
-  // Within one call nothing looks at the state between a step's second half kick and
-  // the next step's first: the two run in one pass, except before a health check
-  // (which sees the step's end state) and after the last step (the caller sees it).
-  bool drifted = false, rebuild_due = false;
   for (int64_t s = 0; s < steps; ++s) {
-    if (!drifted) rebuild_due = initial_integrate();
-    if (rebuild_due) {
+    if (initial_integrate()) {
       const bool reorder = settings_.reorder_every > 0 &&
                            neighbors_.builds() % static_cast<std::size_t>(settings_.reorder_every) == 0;
       rebuild(reorder);
     }
-    const bool check_due = settings_.health_check_every > 0 && (step_ + 1) % settings_.health_check_every == 0;
-    drifted = s + 1 < steps && !check_due;
-    rebuild_due = compute_forces(true, drifted ? AfterForce::kick_and_next_drift : AfterForce::kick);
+    compute_forces(true, true);
     ++step_;
     time_ += settings_.timestep;
-    if (check_due) check_health("step");
+    if (settings_.health_check_every > 0 && step_ % settings_.health_check_every == 0) check_health("step");
   }
 }
 

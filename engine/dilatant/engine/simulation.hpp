@@ -93,17 +93,11 @@ class Simulation {
   double kinetic_energy() const;
 
  private:
-  /// What follows a particle's force in the same pass: nothing (set-up), the second
-  /// half kick, or that and the next step's first half kick and drift (the same
-  /// operations in the same order as two passes, one pass over memory fewer).
-  enum class AfterForce { nothing, kick, kick_and_next_drift };
-  /// Pair, gravity and wall forces, then `after` for each particle; with
-  /// kick_and_next_drift returns whether the next step must rebuild the list.
-  bool compute_forces(bool update_history, AfterForce after);
+  /// Pair, gravity and wall forces; with `final_kick`, each particle's second half
+  /// kick follows as soon as its force is complete (one pass instead of two).
+  void compute_forces(bool update_history, bool final_kick);
   /// First half kick and drift; returns whether the neighbour list must be rebuilt.
   bool initial_integrate();
-  /// Drift of kinematic walls (`translates`) by one step; after the particles' drift.
-  void translate_walls();
   void check_health(const char* where);
   void update_index_of_id();
   void update_kick_factors();
