@@ -40,6 +40,19 @@ struct TaskScratch {
   }
 };
 
+// Makes v hold n elements whose values the caller overwrites. Growing reallocates to
+// n plus an eighth without copying the old contents (resize alone would copy them
+// and double the capacity); shrinking keeps the storage.
+template <class V>
+void size_for_slots(V& v, std::size_t n) {
+  if (v.capacity() < n) {
+    V fresh;
+    fresh.reserve(n + n / 8);
+    v.swap(fresh);
+  }
+  v.resize(n);
+}
+
 }  // namespace
 
 void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
@@ -47,14 +60,14 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
                          const std::vector<CarriedHistory>& carried, const std::vector<int64_t>& index_of_id,
                          Scheduler& sched) {
   const std::size_t n = nl.pair_count();
-  // Resized (only growth is zeroed, serially), then every slot set in the parallel loop.
-  for (auto* v : {&friction_, &shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) v->resize(n);
-  j_side_.resize(n);
-  flag_.resize(n);
+  // Sized without copying or zeroing (every slot is set in the parallel loop below).
+  for (auto* v : {&friction_, &shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) size_for_slots(*v, n);
+  size_for_slots(j_side_, n);
+  size_for_slots(flag_, n);
 
   with_contact_law(s.model, [&](auto law) {
     using Law = decltype(law);
-    for (int c = 0; c < max_pair_constants; ++c) constants_[c].resize(c < Law::constant_count ? n : 0);
+    for (int c = 0; c < max_pair_constants; ++c) size_for_slots(constants_[c], c < Law::constant_count ? n : 0);
     sched.for_chunks(n, slot_chunk, [&](std::size_t begin, std::size_t end) {
       for (std::size_t k = begin; k < end; ++k) {
         shear_x_[k] = shear_y_[k] = shear_z_[k] = force_x_[k] = force_y_[k] = force_z_[k] = 0;
