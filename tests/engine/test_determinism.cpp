@@ -149,8 +149,9 @@ TEST(Determinism, ShearedBed7400ThreadsAndRerun) {
   }
 }
 
-// Inside one run() call the second half kick and the next step's drift share a
-// pass; one step per call never does. The two must give the same bytes.
+// A run split into calls of any length gives the same bytes as one call: nothing
+// that run() keeps between its steps (rebuild decisions, health-check cadence, a
+// pass shared by two steps, should one come back) may depend on where calls end.
 TEST(Determinism, OneCallAndStepByStepAgree) {
   const int64_t steps = 300;
   const BedRun together = run_bed(1, steps);
