@@ -9,6 +9,12 @@
 
 namespace dilatant {
 
+std::string millimetres(double metres) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g mm", metres * 1e3);
+  return buf;
+}
+
 namespace {
 
 std::string shortest_exact(double v) {

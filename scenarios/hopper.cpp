@@ -13,12 +13,6 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-std::string mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g mm", v * 1e3);
-  return buf;
-}
-
 struct HopperShape {
   double outlet = 0, tan_angle = 0, wall_height = 0, depth = 0;
   double half_width(double z) const { return 0.5 * outlet + z * tan_angle; }
@@ -65,15 +59,15 @@ class Hopper : public Scenario {
   void check(const Config& c, const RunParameters& run) const override {
     if (c.real("hopper.outlet_width") < 5 * run.mean_diameter)
       throw ConfigError(c.describe("hopper.outlet_width") + "must be at least 5 mean diameters (" +
-                        mm(5 * run.mean_diameter) + "), narrower outlets clog");
+                        millimetres(5 * run.mean_diameter) + "), narrower outlets clog");
     if (c.real("hopper.depth") < 4 * run.diameter_max)
       throw ConfigError(c.describe("hopper.depth") + "the periodic depth must be at least 4 largest diameters (" +
-                        mm(4 * run.diameter_max) + ")");
+                        millimetres(4 * run.diameter_max) + ")");
     const HopperShape h = shape(c);
     const double fill = h.fill_height(solid_volume(run) / 0.6);
     if (fill > h.wall_height - 5 * run.mean_diameter)
-      throw ConfigError(c.describe("particles.count") + "fills the hopper to about " + mm(fill) +
-                        ", above its walls less 5 diameters (hopper.wall_height = " + mm(h.wall_height) +
+      throw ConfigError(c.describe("particles.count") + "fills the hopper to about " + millimetres(fill) +
+                        ", above its walls less 5 diameters (hopper.wall_height = " + millimetres(h.wall_height) +
                         "): use fewer particles or taller walls");
   }
 
@@ -118,8 +112,8 @@ class Hopper : public Scenario {
       top = std::max(top, p.position.z + p.radius);
     }
     if (top > h.wall_height)
-      throw SimulationError("hopper: the settled fill reaches " + mm(top) + ", above hopper.wall_height = " +
-                            mm(h.wall_height));
+      throw SimulationError("hopper: the settled fill reaches " + millimetres(top) + ", above hopper.wall_height = " +
+                            millimetres(h.wall_height));
     const double x_run = h.half_width(h.wall_height) + 2 * dmax;
     out.domain.lo = {-x_run, 0, -c.real("hopper.fall_below")};
     out.domain.hi = {x_run, h.depth, h.wall_height + c.real("hopper.fall_above")};

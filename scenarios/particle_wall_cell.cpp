@@ -13,12 +13,6 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-std::string mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g mm", v * 1e3);
-  return buf;
-}
-
 // Sums over one wall's particles, in id order (independent of the engine's ordering).
 struct WallSums {
   double fx = 0, fz = 0, z = 0;
@@ -79,7 +73,7 @@ class ParticleWallCell : public Scenario {
     for (const char* axis : {"length_x", "length_y"})
       if (c.real(p + axis) < 4 * run.diameter_max)
         throw ConfigError(c.describe(p + axis) + "the periodic cell must be at least 4 largest diameters (" +
-                          mm(4 * run.diameter_max) + ") long");
+                          millimetres(4 * run.diameter_max) + ") long");
     // Height of the packed bed (volume fraction ~0.6) against the two wall layers.
     const double v_mean = pi / 6 * mean_diameter_cubed(run.diameter_min, run.diameter_max);
     const double area = c.real(p + "length_x") * c.real(p + "length_y");
@@ -88,9 +82,9 @@ class ParticleWallCell : public Scenario {
     const double need = walls + 4 * run.mean_diameter;
     if (height < need) {
       const auto min_count = static_cast<long long>(std::ceil(need * 0.6 * area / v_mean));
-      throw ConfigError(c.describe("particles.count") + "a " + mm(c.real(p + "length_x")) + " x " +
-                        mm(c.real(p + "length_y")) + " cell holds a bed only " + mm(height) +
-                        " tall, too thin for two wall layers of " + mm(walls / 2) +
+      throw ConfigError(c.describe("particles.count") + "a " + millimetres(c.real(p + "length_x")) + " x " +
+                        millimetres(c.real(p + "length_y")) + " cell holds a bed only " + millimetres(height) +
+                        " tall, too thin for two wall layers of " + millimetres(walls / 2) +
                         " and four free layers: need at least " + std::to_string(min_count) + " particles");
     }
   }

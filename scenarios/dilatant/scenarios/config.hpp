@@ -21,6 +21,9 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A length for error messages: "9.6 mm" (four significant digits).
+std::string millimetres(double metres);
+
 /// A planar wall of the generic box: a point of the plane, its normal, its velocity.
 struct PlaneWallSpec {
   Vec3d point{0, 0, 0};     // m
