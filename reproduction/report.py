@@ -204,55 +204,35 @@ def write(out, runs, states, timings, doc_dir, quick=False):
         time.strftime("%Y-%m-%d %H:%M"), timings.get("git_commit", "?"), " --quick" if quick else "", (os.path.relpath(out, REPO)
         if out.startswith(REPO + os.sep) else out), len(done), len(runs), (" (not yet: " + ", ".join(missing) + ")") if missing else ""))
     L.append("")
-    L.append("### Fitted constants (shear cells pooled)")
-    L.append("")
-    L += constants_table(fits) if fits else ["(no shear-cell fit yet)"]
-    L.append("")
-    L.append("### Runs")
-    L.append("")
-    L += runs_table(runs, states, shear_profiles)
-    L.append("")
-    L.append("### Steady state and averaging")
-    L.append("")
-    L += stationarity_table(runs, states)
-    L.append("")
-    h = halves_table(an)
-    if h:
-        L.append("Convergence of the averaging window: each shear cell analysed over the first and the second "
-                 "half of its recording window separately.")
-        L.append("")
-        L += h
-        L.append("")
+    def section(title, rows, intro=None):
+        """A titled block of the report; nothing when its table is empty."""
+        if not rows:
+            return
+        if title:
+            L.extend(["### " + title, ""])
+        if intro:
+            L.extend([intro, ""])
+        L.extend(rows + [""])
+
+    section("Fitted constants (shear cells pooled)", constants_table(fits) if fits else ["(no shear-cell fit yet)"])
+    section("Runs", runs_table(runs, states, shear_profiles))
+    section("Steady state and averaging", stationarity_table(runs, states))
+    section(None, halves_table(an), "Convergence of the averaging window: each shear cell analysed over the first "
+            "and the second half of its recording window separately.")
     import sensitivity  # noqa: E402 - reproduction/ is on sys.path (campaign.py)
 
-    sv = sensitivity.table(os.path.join(an, "shear", "profiles.csv"))
-    if sv:
-        L.append("### Sensitivity to the choices the study leaves open (refits of the same shear-cell profiles)")
-        L.append("")
-        L.append("The default convention: gdot = sqrt(gdot_ab gdot_ab / 2) with gdot_ab = dV_a/dr_b + dV_b/dr_a "
-                 "(simple shear: gdot), mu = sqrt(tau_ab tau_ab / 2) / P (docs/analysis.md).")
-        L.append("")
-        L += sv
-        L.append("")
-    hz = comparison_table(an, "hertz", "gravity_hooke", "gravity_hertz", "Hooke", "Hertz")
-    if hz:
-        L.append("### Hooke vs Hertz (shear cell with gravity)")
-        L.append("")
-        L += hz
-        L.append("")
-    gs = comparison_table(an, "start", "gravity_hooke", "gravity_hooke_linear", "from rest", "from the linear profile")
-    if gs:
-        L.append("### Initial velocity of the shear cell with gravity")
-        L.append("")
-        L.append("The same cell started at rest and on the linear profile 0..Vw, each averaged over its recording "
-                 "window after the same spin-up rule: the difference is what the spin-up leaves unconverged.")
-        L.append("")
-        L += gs
-        L.append("")
-    L.append("### Wall times")
-    L.append("")
-    L += timings_table(timings, states)
-    L.append("")
+    section("Sensitivity to the choices the study leaves open (refits of the same shear-cell profiles)",
+            sensitivity.table(os.path.join(an, "shear", "profiles.csv")),
+            "The default convention: gdot = sqrt(gdot_ab gdot_ab / 2) with gdot_ab = dV_a/dr_b + dV_b/dr_a "
+            "(simple shear: gdot), mu = sqrt(tau_ab tau_ab / 2) / P (docs/analysis.md).")
+    section("Hooke vs Hertz (shear cell with gravity)",
+            comparison_table(an, "hertz", "gravity_hooke", "gravity_hertz", "Hooke", "Hertz"))
+    section("Initial velocity of the shear cell with gravity",
+            comparison_table(an, "start", "gravity_hooke", "gravity_hooke_linear", "from rest",
+                             "from the linear profile"),
+            "The same cell started at rest and on the linear profile 0..Vw, each averaged over its recording "
+            "window after the same spin-up rule: the difference is what the spin-up leaves unconverged.")
+    section("Wall times", timings_table(timings, states))
     L += budget(runs, states)
     text = "\n".join(L) + "\n"
     with open(os.path.join(out, "report.md"), "w") as f:
