@@ -103,12 +103,7 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
 
   x0_.resize(n), y0_.resize(n), z0_.resize(n);
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
-    std::copy(p.x.begin() + static_cast<std::ptrdiff_t>(begin), p.x.begin() + static_cast<std::ptrdiff_t>(end),
-              x0_.begin() + static_cast<std::ptrdiff_t>(begin));
-    std::copy(p.y.begin() + static_cast<std::ptrdiff_t>(begin), p.y.begin() + static_cast<std::ptrdiff_t>(end),
-              y0_.begin() + static_cast<std::ptrdiff_t>(begin));
-    std::copy(p.z.begin() + static_cast<std::ptrdiff_t>(begin), p.z.begin() + static_cast<std::ptrdiff_t>(end),
-              z0_.begin() + static_cast<std::ptrdiff_t>(begin));
+    for (std::size_t a = begin; a < end; ++a) x0_[a] = p.x[a], y0_[a] = p.y[a], z0_[a] = p.z[a];
   });
   skin_ = skin;
   ++builds_;
