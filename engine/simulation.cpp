@@ -100,7 +100,8 @@ void Simulation::setup() {
 }
 
 void Simulation::rebuild(bool reorder) {
-  std::vector<CarriedHistory> carried = pairs_.touching_histories(neighbors_, store_, pair_settings_.contact.history);
+  std::vector<CarriedHistory> carried =
+      pairs_.touching_histories(neighbors_, store_, pair_settings_.contact.history);
   scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {
       store_.x[n] = domain_.wrap(0, store_.x[n]);
@@ -121,8 +122,8 @@ void Simulation::rebuild(bool reorder) {
     grid_.bin(store_, domain_, cell);
   }
   neighbors_.build(store_, domain_, grid_, settings_.skin, scheduler_);
-  pairs_.adopt(neighbors_, store_, domain_.minimum_image(), material_pairs_, static_cast<int>(materials_.size()), pair_settings_, carried,
-               index_of_id_, scheduler_);
+  pairs_.adopt(neighbors_, store_, domain_.minimum_image(), material_pairs_, static_cast<int>(materials_.size()),
+               pair_settings_, carried, index_of_id_, scheduler_);
 }
 
 void Simulation::compute_forces(bool update_history, bool final_kick) {

@@ -79,8 +79,6 @@ Wall Wall::rectangle(const Vec3d& corner, const Vec3d& a, const Vec3d& b, int ma
   return w;
 }
 
-Vec3d Wall::closest_point(const Vec3d& p) const { return closest(p).point; }
-
 Wall::Closest Wall::closest(const Vec3d& p) const {
   switch (shape) {
     case Shape::plane:

@@ -33,11 +33,8 @@ struct Wall {
   static Wall triangle(const Vec3d& a, const Vec3d& b, const Vec3d& c, int material = 0);
   static Wall rectangle(const Vec3d& corner, const Vec3d& a, const Vec3d& b, int material = 0);
 
-  /// Closest point of the wall to p.
-  Vec3d closest_point(const Vec3d& p) const;
-
-  /// The closest point and whether it may make a contact (false on an inactive
-  /// edge or corner of a mesh triangle).
+  /// The wall's closest point to p, and whether it may make a contact (false on an
+  /// inactive edge or corner of a mesh triangle).
   struct Closest {
     Vec3d point;
     bool active;
