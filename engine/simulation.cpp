@@ -17,9 +17,24 @@ constexpr std::size_t particle_chunk = 1024;
 // dt/2/0.4/(r^2 m), computed with its arithmetic once per particle (the same values
 // it recomputes every step), and zero for kinematic particles, which keep the
 // velocity they were given.
-inline void kick(ParticleStore& p, const double* kv, const double* kw, std::size_t n) {
-  p.vx[n] += kv[n] * p.fx[n], p.vy[n] += kv[n] * p.fy[n], p.vz[n] += kv[n] * p.fz[n];
-  p.wx[n] += kw[n] * p.tx[n], p.wy[n] += kw[n] * p.ty[n], p.wz[n] += kw[n] * p.tz[n];
+void kick(ParticleStore& p, const double* __restrict kv, const double* __restrict kw, std::size_t begin,
+          std::size_t end) {
+  double* __restrict vx = p.vx.data();
+  double* __restrict vy = p.vy.data();
+  double* __restrict vz = p.vz.data();
+  double* __restrict wx = p.wx.data();
+  double* __restrict wy = p.wy.data();
+  double* __restrict wz = p.wz.data();
+  const double* __restrict fx = p.fx.data();
+  const double* __restrict fy = p.fy.data();
+  const double* __restrict fz = p.fz.data();
+  const double* __restrict tx = p.tx.data();
+  const double* __restrict ty = p.ty.data();
+  const double* __restrict tz = p.tz.data();
+  for (std::size_t n = begin; n < end; ++n) {
+    vx[n] += kv[n] * fx[n], vy[n] += kv[n] * fy[n], vz[n] += kv[n] * fz[n];
+    wx[n] += kw[n] * tx[n], wy[n] += kw[n] * ty[n], wz[n] += kw[n] * tz[n];
+  }
 }
 
 std::string vec_text(const Vec3d& v) {
@@ -130,20 +145,38 @@ void Simulation::compute_forces(bool update_history, bool final_kick) {
   pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, scheduler_);
   const Vec3d g = settings_.gravity;
   const int nmat = static_cast<int>(materials_.size());
+  // Per particle, in this order: the pair forces of its own task (already in f and
+  // t), what it receives as j from earlier tasks, gravity, walls, the half kick. Each
+  // is its own loop over the chunk, so that the plain ones vectorise.
   scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
+    ParticleStore& p = store_;
+    double* __restrict fx = p.fx.data();
+    double* __restrict fy = p.fy.data();
+    double* __restrict fz = p.fz.data();
     for (std::size_t n = begin; n < end; ++n) {
-      Vec3d f = store_.force(n), t = store_.torque(n);
+      if (!pairs_.receives_remote_as_j(neighbors_, n)) continue;
+      Vec3d f = p.force(n), t = p.torque(n);
       pairs_.add_remote_as_j(neighbors_, n, f, t);
-      if (store_.is_free(n)) {
-        const double m = store_.mass[n];
-        f.x += m * g.x, f.y += m * g.y, f.z += m * g.z;
-        if (!walls_.empty())
-          wall_contacts_.apply(walls_, material_pairs_, nmat, pair_settings_, store_, n, update_history, f, t);
-      }
-      store_.fx[n] = f.x, store_.fy[n] = f.y, store_.fz[n] = f.z;
-      store_.tx[n] = t.x, store_.ty[n] = t.y, store_.tz[n] = t.z;
-      if (final_kick) kick(store_, kick_v_.data(), kick_w_.data(), n);
+      fx[n] = f.x, fy[n] = f.y, fz[n] = f.z;
+      p.tx[n] = t.x, p.ty[n] = t.y, p.tz[n] = t.z;
     }
+    const Group* __restrict group = p.group.data();
+    const double* __restrict mass = p.mass.data();
+    for (std::size_t n = begin; n < end; ++n) {
+      const bool free = group[n] == Group::free;
+      fx[n] = free ? fx[n] + mass[n] * g.x : fx[n];
+      fy[n] = free ? fy[n] + mass[n] * g.y : fy[n];
+      fz[n] = free ? fz[n] + mass[n] * g.z : fz[n];
+    }
+    if (!walls_.empty())
+      for (std::size_t n = begin; n < end; ++n) {
+        if (!p.is_free(n)) continue;
+        Vec3d f = p.force(n), t = p.torque(n);
+        wall_contacts_.apply(walls_, material_pairs_, nmat, pair_settings_, p, n, update_history, f, t);
+        fx[n] = f.x, fy[n] = f.y, fz[n] = f.z;
+        p.tx[n] = t.x, p.ty[n] = t.y, p.tz[n] = t.z;
+      }
+    if (final_kick) kick(p, kick_v_.data(), kick_w_.data(), begin, end);
   });
 }
 
@@ -152,10 +185,14 @@ bool Simulation::initial_integrate() {
   ParticleStore& p = store_;
   std::vector<char> moved((p.size() + particle_chunk - 1) / particle_chunk, 0);
   scheduler_.for_chunks(p.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t n = begin; n < end; ++n) {
-      kick(p, kick_v_.data(), kick_w_.data(), n);
-      p.x[n] += dt * p.vx[n], p.y[n] += dt * p.vy[n], p.z[n] += dt * p.vz[n];
-    }
+    kick(p, kick_v_.data(), kick_w_.data(), begin, end);
+    double* __restrict x = p.x.data();
+    double* __restrict y = p.y.data();
+    double* __restrict z = p.z.data();
+    const double* __restrict vx = p.vx.data();
+    const double* __restrict vy = p.vy.data();
+    const double* __restrict vz = p.vz.data();
+    for (std::size_t n = begin; n < end; ++n) x[n] += dt * vx[n], y[n] += dt * vy[n], z[n] += dt * vz[n];
     moved[begin / particle_chunk] = neighbors_.moved_beyond_half_skin(p, begin, end);
   });
   for (Wall& w : walls_)

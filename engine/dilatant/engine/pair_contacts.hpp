@@ -60,6 +60,11 @@ class PairContacts {
   void save(BinaryWriter& w) const;
   void load(BinaryReader& r);
 
+  /// Whether particle n is j of pairs whose i lies in an earlier task.
+  bool receives_remote_as_j(const NeighborList& nl, std::size_t n) const {
+    return nl.column_remote_end[n] > nl.column_start[n];
+  }
+
   /// Adds to force/torque what particle n receives as j from pairs of earlier
   /// tasks, in column order: one contiguous run, zero for pairs not touching.
   void add_remote_as_j(const NeighborList& nl, std::size_t n, Vec3d& force, Vec3d& torque) const {
