@@ -37,6 +37,32 @@ void kick(ParticleStore& p, const double* __restrict kv, const double* __restric
   }
 }
 
+// m g on the free particles of [begin, end).
+void add_gravity(ParticleStore& p, const Vec3d& g, std::size_t begin, std::size_t end) {
+  double* __restrict fx = p.fx.data();
+  double* __restrict fy = p.fy.data();
+  double* __restrict fz = p.fz.data();
+  const Group* __restrict group = p.group.data();
+  const double* __restrict mass = p.mass.data();
+  for (std::size_t n = begin; n < end; ++n) {
+    const bool free = group[n] == Group::free;
+    fx[n] = free ? fx[n] + mass[n] * g.x : fx[n];
+    fy[n] = free ? fy[n] + mass[n] * g.y : fy[n];
+    fz[n] = free ? fz[n] + mass[n] * g.z : fz[n];
+  }
+}
+
+// The drift of [begin, end): x += dt v.
+void drift(ParticleStore& p, double dt, std::size_t begin, std::size_t end) {
+  double* __restrict x = p.x.data();
+  double* __restrict y = p.y.data();
+  double* __restrict z = p.z.data();
+  const double* __restrict vx = p.vx.data();
+  const double* __restrict vy = p.vy.data();
+  const double* __restrict vz = p.vz.data();
+  for (std::size_t n = begin; n < end; ++n) x[n] += dt * vx[n], y[n] += dt * vy[n], z[n] += dt * vz[n];
+}
+
 std::string vec_text(const Vec3d& v) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", v.x, v.y, v.z);
@@ -150,30 +176,20 @@ void Simulation::compute_forces(bool update_history, bool final_kick) {
   // is its own loop over the chunk, so that the plain ones vectorise.
   scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
     ParticleStore& p = store_;
-    double* __restrict fx = p.fx.data();
-    double* __restrict fy = p.fy.data();
-    double* __restrict fz = p.fz.data();
     for (std::size_t n = begin; n < end; ++n) {
       if (!pairs_.receives_remote_as_j(neighbors_, n)) continue;
       Vec3d f = p.force(n), t = p.torque(n);
       pairs_.add_remote_as_j(neighbors_, n, f, t);
-      fx[n] = f.x, fy[n] = f.y, fz[n] = f.z;
+      p.fx[n] = f.x, p.fy[n] = f.y, p.fz[n] = f.z;
       p.tx[n] = t.x, p.ty[n] = t.y, p.tz[n] = t.z;
     }
-    const Group* __restrict group = p.group.data();
-    const double* __restrict mass = p.mass.data();
-    for (std::size_t n = begin; n < end; ++n) {
-      const bool free = group[n] == Group::free;
-      fx[n] = free ? fx[n] + mass[n] * g.x : fx[n];
-      fy[n] = free ? fy[n] + mass[n] * g.y : fy[n];
-      fz[n] = free ? fz[n] + mass[n] * g.z : fz[n];
-    }
+    if (g.x != 0 || g.y != 0 || g.z != 0) add_gravity(p, g, begin, end);
     if (!walls_.empty())
       for (std::size_t n = begin; n < end; ++n) {
         if (!p.is_free(n)) continue;
         Vec3d f = p.force(n), t = p.torque(n);
         wall_contacts_.apply(walls_, material_pairs_, nmat, pair_settings_, p, n, update_history, f, t);
-        fx[n] = f.x, fy[n] = f.y, fz[n] = f.z;
+        p.fx[n] = f.x, p.fy[n] = f.y, p.fz[n] = f.z;
         p.tx[n] = t.x, p.ty[n] = t.y, p.tz[n] = t.z;
       }
     if (final_kick) kick(p, kick_v_.data(), kick_w_.data(), begin, end);
@@ -186,13 +202,7 @@ bool Simulation::initial_integrate() {
   std::vector<char> moved((p.size() + particle_chunk - 1) / particle_chunk, 0);
   scheduler_.for_chunks(p.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
     kick(p, kick_v_.data(), kick_w_.data(), begin, end);
-    double* __restrict x = p.x.data();
-    double* __restrict y = p.y.data();
-    double* __restrict z = p.z.data();
-    const double* __restrict vx = p.vx.data();
-    const double* __restrict vy = p.vy.data();
-    const double* __restrict vz = p.vz.data();
-    for (std::size_t n = begin; n < end; ++n) x[n] += dt * vx[n], y[n] += dt * vy[n], z[n] += dt * vz[n];
+    drift(p, dt, begin, end);
     moved[begin / particle_chunk] = neighbors_.moved_beyond_half_skin(p, begin, end);
   });
   for (Wall& w : walls_)
