@@ -133,7 +133,7 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
       const auto sa = static_cast<std::size_t>(nl.row_start[pa]);
       const auto sb = static_cast<std::size_t>(nl.row_start[pb]);
       thread_local TaskScratch w;
-      w.reserve(sb - sa, pb - pa);
+      w.reserve(sb - sa + 8, pb - pa);  // + 8: find_touching writes whole groups of 8
       const TouchingList t{w.slot.data(), w.i.data(), w.j.data()};
       std::size_t separated = 0;
       const std::size_t count =

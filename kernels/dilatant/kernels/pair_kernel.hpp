@@ -118,6 +118,7 @@ DILATANT_KERNEL unsigned overlap_bits(const PairParticleView& p, const MinimumIm
 
 /// Slots [begin, end) of the list (i, j): sets flag[k] to whether the spheres overlap,
 /// appends the overlapping slots to `out` in slot order and returns their number.
+/// `out`'s arrays need room for end - begin + 8 entries (whole groups of 8 are written).
 /// Slots whose flag was set and no longer is are appended to `separated`.
 template <bool UseSimd>
 inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& box, const int32_t* li,
@@ -134,11 +135,11 @@ inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& 
       for (unsigned gone = detail::flag_bits(flag + k) & ~now; gone; gone &= gone - 1)
         separated[separated_count++] = static_cast<int32_t>(k) + __builtin_ctz(gone);
       std::memcpy(flag + k, &detail::byte_table.bytes[now], 8);
-      for (; now; now &= now - 1) {
-        const std::size_t s = k + static_cast<std::size_t>(__builtin_ctz(now));
-        out.slot[n] = static_cast<int32_t>(s), out.i[n] = li[s], out.j[n] = lj[s];
-        ++n;
-      }
+      const auto first = static_cast<int32_t>(k);
+      const int32_t slots[8] = {first, first + 1, first + 2, first + 3, first + 4, first + 5, first + 6, first + 7};
+      simd::compress_store8(out.slot + n, slots, now);
+      simd::compress_store8(out.i + n, li + k, now);
+      n += simd::compress_store8(out.j + n, lj + k, now);
     }
   }
   for (; k < end; ++k) {

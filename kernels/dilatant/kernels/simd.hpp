@@ -80,6 +80,21 @@ template <> struct Lanes<Batch> {
   }
 };
 
+/// Appends in[l] for the set bits l of `mask` (l < 8) to out, in lane order, and
+/// returns their number. Writes all 8 entries of out (the ones past the count are
+/// overwritten by the next call), so out needs room for 8.
+inline unsigned compress_store8(int32_t* out, const int32_t* in, unsigned mask) {
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_maskz_compress_epi32(static_cast<__mmask8>(mask), v));
+  return static_cast<unsigned>(__builtin_popcount(mask));
+#else
+  unsigned n = 0;
+  for (; mask; mask &= mask - 1) out[n++] = in[__builtin_ctz(mask)];
+  return n;
+#endif
+}
+
 /// Name of the instruction set the kernels were compiled for (recorded in outputs).
 inline const char* arch_name() { return xsimd::default_arch::name(); }
 
