@@ -30,12 +30,15 @@ constexpr std::size_t slot_chunk = 4096;
 // stays in cache; the results do not depend on which thread ran what.
 struct TaskScratch {
   AlignedVector<int32_t> slot, i, j, separated;
+  AlignedVector<double> dx, dy, dz, rsq, ri, rj;
   // The task's particle sums, one 64-byte line per particle (force, torque, padding):
   // a contact's six additions to one particle touch one cache line, not six arrays.
   AlignedVector<double> sums;
   void reserve(std::size_t n, std::size_t particles) {
-    if (slot.size() < n)
+    if (slot.size() < n) {
       for (auto* v : {&slot, &i, &j, &separated}) v->resize(n);
+      for (auto* v : {&dx, &dy, &dz, &rsq, &ri, &rj}) v->resize(n);
+    }
     if (sums.size() < 8 * particles) sums.resize(8 * particles);
   }
 };
@@ -105,7 +108,7 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
       if (k < 0) continue;  // cannot happen for a touching pair: it lies within the skin
       const auto kk = static_cast<std::size_t>(k);
       // The same overlap test as find_touching's.
-      if (only_overlapping && detail::overlap_bits<double>(pv, box, nl.i.data(), nl.j.data(), kk) == 0) continue;
+      if (only_overlapping && !detail::overlaps(pv, box, nl.i.data(), nl.j.data(), kk)) continue;
       const double sign = same_order ? 1.0 : -1.0;
       shear_x_[kk] = sign * h.shear.x;
       shear_y_[kk] = sign * h.shear.y;
@@ -134,7 +137,8 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
       const auto sb = static_cast<std::size_t>(nl.row_start[pb]);
       thread_local TaskScratch w;
       w.reserve(sb - sa + 8, pb - pa);  // + 8: find_touching writes whole groups of 8
-      const TouchingList t{w.slot.data(), w.i.data(), w.j.data()};
+      const TouchingList t{w.slot.data(), w.i.data(),   w.j.data(),  w.dx.data(),
+                           w.dy.data(),   w.dz.data(),  w.rsq.data(), w.ri.data(), w.rj.data()};
       std::size_t separated = 0;
       const std::size_t count =
           s.use_simd ? find_touching<true>(pv, box, nl.i.data(), nl.j.data(), sa, sb, flag_.data(), t,
@@ -167,9 +171,9 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
         }
       };
       if (s.use_simd)
-        touching_pair_forces<Law, true>(s.contact, pv, box, sv, t, count, add, s.timestep, update_history);
+        touching_pair_forces<Law, true>(s.contact, pv, sv, t, count, add, s.timestep, update_history);
       else
-        touching_pair_forces<Law, false>(s.contact, pv, box, sv, t, count, add, s.timestep, update_history);
+        touching_pair_forces<Law, false>(s.contact, pv, sv, t, count, add, s.timestep, update_history);
       for (std::size_t n = pa; n < pb; ++n) {
         const double* sn = sum + 8 * (n - pa);
         p.fx[n] = sn[0], p.fy[n] = sn[1], p.fz[n] = sn[2], p.tx[n] = sn[3], p.ty[n] = sn[4], p.tz[n] = sn[5];

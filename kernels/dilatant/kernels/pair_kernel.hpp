@@ -1,10 +1,12 @@
 #pragma once
 // The loops over the neighbour pair list, in two passes:
 //   find_touching:        every slot of the list: do the two spheres overlap? The
-//                         overlapping slots are compacted, in list order.
+//                         overlapping slots are compacted, in list order, with the
+//                         geometry the test computed (vpcompress on AVX-512).
 //   touching_pair_forces: the contact law on the compacted slots only (in dense
-//                         flow about a third of the list), each result handed to a
-//                         sink in contact order.
+//                         flow about half the list), reading that geometry instead of
+//                         gathering positions again; each result handed to a sink
+//                         in contact order.
 // Both write per-slot or per-contact results only, never per-particle ones, so
 // ranges can run concurrently and the per-particle sums stay in a fixed order.
 #include <cstddef>
@@ -41,11 +43,13 @@ struct PairStateView {
   double *shear_x, *shear_y, *shear_z;
 };
 
-/// The compacted overlapping slots: slot index and its two particles.
+/// The compacted overlapping slots: slot index, its two particles and the geometry
+/// the overlap test found (so the contact law need not gather the positions again).
 struct TouchingList {
   int32_t* slot;
   int32_t* i;
   int32_t* j;
+  double *dx, *dy, *dz, *rsq, *ri, *rj;
 };
 
 /// Calls each(c + l, forces of lane l) for the lanes of a batch of contact results,
@@ -106,13 +110,30 @@ inline unsigned flag_bits(const uint8_t* p) {
   return static_cast<unsigned>((w * 0x0102040810204080ULL) >> 56);
 }
 
-// Overlap of slot k's pair, one bit per lane.
+// Overlap of slot k's pair, one bit per lane; the overlapping lanes' geometry is
+// appended to out at n (n advanced).
 template <class T>
 DILATANT_KERNEL unsigned overlap_bits(const PairParticleView& p, const MinimumImage& box, const int32_t* li,
-                             const int32_t* lj, std::size_t k) {
+                                      const int32_t* lj, std::size_t k, const TouchingList& out, std::size_t& n) {
+  using L = simd::Lanes<T>;
   const PairGeometry<T> g = pair_geometry<T>(p, box, li + k, lj + k);
   const T rsum = g.ri + g.rj;
-  return simd::Lanes<T>::bits(g.rsq < rsum * rsum);
+  const unsigned bits = L::bits(g.rsq < rsum * rsum);
+  L::compress_store(out.dx + n, g.d.x, bits);
+  L::compress_store(out.dy + n, g.d.y, bits);
+  L::compress_store(out.dz + n, g.d.z, bits);
+  L::compress_store(out.rsq + n, g.rsq, bits);
+  L::compress_store(out.ri + n, g.ri, bits);
+  n += L::compress_store(out.rj + n, g.rj, bits);
+  return bits;
+}
+
+// Whether slot k's spheres overlap (the same test as above).
+inline bool overlaps(const PairParticleView& p, const MinimumImage& box, const int32_t* li, const int32_t* lj,
+                     std::size_t k) {
+  const PairGeometry<double> g = pair_geometry<double>(p, box, li + k, lj + k);
+  const double rsum = g.ri + g.rj;
+  return g.rsq < rsum * rsum;
 }
 }  // namespace detail
 
@@ -130,8 +151,9 @@ inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& 
     static_assert(8 % simd::width == 0, "groups of eight slots are whole batches");
     for (; k + 8 <= end; k += 8) {
       unsigned now = 0;
+      std::size_t geometry_end = n;
       for (std::size_t b = 0; b < 8; b += simd::width)
-        now |= detail::overlap_bits<simd::Batch>(p, box, li, lj, k + b) << b;
+        now |= detail::overlap_bits<simd::Batch>(p, box, li, lj, k + b, out, geometry_end) << b;
       for (unsigned gone = detail::flag_bits(flag + k) & ~now; gone; gone &= gone - 1)
         separated[separated_count++] = static_cast<int32_t>(k) + __builtin_ctz(gone);
       std::memcpy(flag + k, &detail::byte_table.bytes[now], 8);
@@ -143,7 +165,8 @@ inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& 
     }
   }
   for (; k < end; ++k) {
-    const bool now = detail::overlap_bits<double>(p, box, li, lj, k) != 0;
+    std::size_t geometry_end = n;
+    const bool now = detail::overlap_bits<double>(p, box, li, lj, k, out, geometry_end) != 0;
     if (!now && flag[k]) separated[separated_count++] = static_cast<int32_t>(k);
     flag[k] = now;
     if (now) {
@@ -155,14 +178,14 @@ inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& 
 }
 
 template <class Law, class T, class Sink>
-DILATANT_KERNEL void contact_lanes(const ContactSettings& s, const PairParticleView& p, const MinimumImage& box,
-                                   const PairStateView& st, const TouchingList& t, std::size_t c, Sink& sink,
+DILATANT_KERNEL void contact_lanes(const ContactSettings& s, const PairParticleView& p, const PairStateView& st, const TouchingList& t, std::size_t c, Sink& sink,
                                    double dt, bool update_history) {
   using L = simd::Lanes<T>;
   const int32_t* i = t.i + c;
   const int32_t* j = t.j + c;
   const int32_t* slot = t.slot + c;
-  const PairGeometry<T> g = pair_geometry<T>(p, box, i, j);
+  const PairGeometry<T> g{{L::load(t.dx + c), L::load(t.dy + c), L::load(t.dz + c)},
+                         L::load(t.ri + c), L::load(t.rj + c), L::load(t.rsq + c)};
   const T r = simd::sqrt(g.rsq);
   const T rinv = T(1.0) / r;
   const T half(0.5);
@@ -194,15 +217,14 @@ DILATANT_KERNEL void contact_lanes(const ContactSettings& s, const PairParticleV
 /// remainder with the scalar reference (the two agree bit for bit; tests check it).
 /// sink(c, ContactForces<double>) receives contact c's forces, for c = 0, 1, ... in order.
 template <class Law, bool UseSimd, class Sink>
-inline void touching_pair_forces(const ContactSettings& s, const PairParticleView& p, const MinimumImage& box,
-                                 const PairStateView& st, const TouchingList& t, std::size_t count, Sink& sink,
+inline void touching_pair_forces(const ContactSettings& s, const PairParticleView& p, const PairStateView& st, const TouchingList& t, std::size_t count, Sink& sink,
                                  double dt, bool update_history) {
   std::size_t c = 0;
   if constexpr (UseSimd) {
     for (; c + simd::width <= count; c += simd::width)
-      contact_lanes<Law, simd::Batch>(s, p, box, st, t, c, sink, dt, update_history);
+      contact_lanes<Law, simd::Batch>(s, p, st, t, c, sink, dt, update_history);
   }
-  for (; c < count; ++c) contact_lanes<Law, double>(s, p, box, st, t, c, sink, dt, update_history);
+  for (; c < count; ++c) contact_lanes<Law, double>(s, p, st, t, c, sink, dt, update_history);
 }
 
 }  // namespace dilatant

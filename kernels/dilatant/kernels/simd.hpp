@@ -42,6 +42,10 @@ template <> struct Lanes<double> {
   static double gather(const double* base, const int32_t* index) { return base[*index]; }
   static void scatter(double* base, const int32_t* index, double v) { base[*index] = v; }
   static unsigned bits(bool m) { return m ? 1u : 0u; }
+  static unsigned compress_store(double* out, double v, unsigned mask) {
+    *out = v;
+    return mask & 1u;
+  }
 };
 template <> struct Lanes<Batch> {
   static Batch load(const double* p) { return Batch::load_unaligned(p); }
@@ -66,6 +70,20 @@ template <> struct Lanes<Batch> {
     alignas(64) double tmp[width];
     v.store_aligned(tmp);
     for (std::size_t l = 0; l < width; ++l) base[index[l]] = tmp[l];
+#endif
+  }
+  /// Appends the lanes l of v whose bit l of `mask` is set to out, in lane order, and
+  /// returns their number; writes `width` entries (out needs the room).
+  static unsigned compress_store(double* out, const Batch& v, unsigned mask) {
+#if defined(__AVX512F__)
+    _mm512_storeu_pd(out, _mm512_maskz_compress_pd(static_cast<__mmask8>(mask), v));
+    return static_cast<unsigned>(__builtin_popcount(mask));
+#else
+    alignas(64) double tmp[width];
+    v.store_aligned(tmp);
+    unsigned n = 0;
+    for (; mask; mask &= mask - 1) out[n++] = tmp[__builtin_ctz(mask)];
+    return n;
 #endif
   }
   /// Lane l of the mask as bit l.
