@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "dilatant/kernels/simd.hpp"
+
 namespace dilatant {
 
 void NeighborList::build(const ParticleStore& p, const Domain& domain, const CellGrid& grid, double skin,
@@ -13,28 +15,71 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   std::vector<int64_t> count(n + 1, 0);
   const MinimumImage box = domain.minimum_image();
 
+  // The particles in cell order, so that a cell's candidates are read contiguously,
+  // as whole SIMD batches; the index and whether free are doubles (exact) so the
+  // whole test runs in one lane type. Padded by a batch: lanes past a cell's end
+  // are masked off, but read.
+  using simd::Batch;
+  constexpr std::size_t width = simd::width;
+  const std::vector<int64_t>& order = grid.cell_order();
+  AlignedVector<double> bx(n + width), by(n + width), bz(n + width), br(n + width), bkey(n + width),
+      bfree(n + width);
+  AlignedVector<int32_t> bindex(n + 8);
+  s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t m = begin; m < end; ++m) {
+      const auto b = static_cast<std::size_t>(order[m]);
+      bx[m] = p.x[b], by[m] = p.y[b], bz[m] = p.z[b], br[m] = p.radius[b];
+      bindex[m] = static_cast<int32_t>(b);
+      bkey[m] = static_cast<double>(b);
+      bfree[m] = p.is_free(b) ? 1.0 : 0.0;
+    }
+  });
+  alignas(64) double lane_of[width];
+  for (std::size_t l = 0; l < width; ++l) lane_of[l] = static_cast<double>(l);
+  const Batch lane = Batch::load_aligned(lane_of);
+
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
     std::vector<int32_t>& out = chunk_j[begin / chunk];
     for (std::size_t a = begin; a < end; ++a) {
       const std::size_t cell = grid.cell_of_particle(a);
+      std::size_t candidates = 0;
+      for (const int32_t* c = grid.neighbours_begin(cell); c != grid.neighbours_end(cell); ++c)
+        candidates += grid.particles_in(static_cast<std::size_t>(*c));
       const std::size_t first = out.size();
-      const bool a_free = p.is_free(a);
-      for (const int32_t* c = grid.neighbours_begin(cell); c != grid.neighbours_end(cell); ++c) {
-        const auto nc = static_cast<std::size_t>(*c);
-        for (const int64_t* b = grid.begin(nc); b != grid.end(nc); ++b) {
-          const std::size_t bb = static_cast<std::size_t>(*b);
-          if (bb <= a || (!a_free && !p.is_free(bb))) continue;
-          double dx = p.x[a] - p.x[bb], dy = p.y[a] - p.y[bb], dz = p.z[a] - p.z[bb];
-          dx -= box.length[0] * std::nearbyint(dx * box.inverse[0]);
-          dy -= box.length[1] * std::nearbyint(dy * box.inverse[1]);
-          dz -= box.length[2] * std::nearbyint(dz * box.inverse[2]);
-          const double cut = p.radius[a] + p.radius[bb] + skin;
-          if (dx * dx + dy * dy + dz * dz <= cut * cut) out.push_back(static_cast<int32_t>(*b));
+      out.resize(first + candidates + 8);  // compress_store8 writes 8
+      int32_t* row = out.data() + first;
+      std::size_t found = 0;
+      const Batch xa(p.x[a]), ya(p.y[a]), za(p.z[a]), ra(p.radius[a]), skin_b(skin), self(static_cast<double>(a));
+      const Batch a_free(p.is_free(a) ? 1.0 : 0.0), zero(0.0);
+      const Batch lx(box.length[0]), ly(box.length[1]), lz(box.length[2]);
+      const Batch ix(box.inverse[0]), iy(box.inverse[1]), iz(box.inverse[2]);
+      // Adjacent cells with consecutive indices (x neighbours) hold one contiguous run
+      // of candidates: 9 runs instead of 27 cells, and fuller batches.
+      const int32_t* cells_end = grid.neighbours_end(cell);
+      for (const int32_t* c = grid.neighbours_begin(cell); c != cells_end;) {
+        const int32_t* run_end = c + 1;
+        while (run_end != cells_end && *run_end == run_end[-1] + 1) ++run_end;
+        const std::size_t last = grid.first_of(static_cast<std::size_t>(run_end[-1]) + 1);
+        const std::size_t start = grid.first_of(static_cast<std::size_t>(*c));
+        c = run_end;
+        for (std::size_t m = start; m < last; m += width) {
+          Batch dx = xa - Batch::load_unaligned(&bx[m]);
+          Batch dy = ya - Batch::load_unaligned(&by[m]);
+          Batch dz = za - Batch::load_unaligned(&bz[m]);
+          dx = dx - lx * simd::nearest(dx * ix);
+          dy = dy - ly * simd::nearest(dy * iy);
+          dz = dz - lz * simd::nearest(dz * iz);
+          const Batch cut = (ra + Batch::load_unaligned(&br[m])) + skin_b;
+          const auto keep = (lane < Batch(static_cast<double>(last - m))) & (Batch::load_unaligned(&bkey[m]) > self) &
+                            ((a_free + Batch::load_unaligned(&bfree[m])) > zero) &
+                            (dx * dx + dy * dy + dz * dz <= cut * cut);
+          found += simd::compress_store8(row + found, &bindex[m], simd::Lanes<Batch>::bits(keep));
         }
       }
+      out.resize(first + found);
       // Rows sorted by j: a canonical order that does not depend on the cell layout.
       std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
-      count[a + 1] = static_cast<int64_t>(out.size() - first);
+      count[a + 1] = static_cast<int64_t>(found);
     }
   });
 

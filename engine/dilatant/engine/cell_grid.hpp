@@ -21,6 +21,9 @@ class CellGrid {
   /// Particles of cell c, in increasing index order.
   const int64_t* begin(std::size_t c) const { return sorted_.data() + cell_start_[c]; }
   const int64_t* end(std::size_t c) const { return sorted_.data() + cell_start_[c + 1]; }
+  /// Cell c's particles stand at positions [first_of(c), first_of(c + 1)) of cell_order().
+  std::size_t first_of(std::size_t c) const { return cell_start_[c]; }
+  std::size_t particles_in(std::size_t c) const { return cell_start_[c + 1] - cell_start_[c]; }
   /// The distinct cells adjacent to c (itself included, at most 27), ascending.
   const int32_t* neighbours_begin(std::size_t c) const { return neighbours_.data() + 27 * c; }
   const int32_t* neighbours_end(std::size_t c) const { return neighbours_.data() + 27 * c + neighbour_count_[c]; }
