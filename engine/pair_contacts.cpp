@@ -9,8 +9,12 @@ std::vector<CarriedHistory> PairContacts::touching_histories(const NeighborList&
   const bool keep_separated = mode == HistoryMode::keep_until_rebuild;
   std::vector<CarriedHistory> out;
   for (std::size_t k = 0; k < size(); ++k)
-    if (touching(k) || (keep_separated && (shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0)))
-      out.push_back({p.id[static_cast<std::size_t>(nl.i[k])], p.id[static_cast<std::size_t>(nl.j[k])], shear(k)});
+    if (touching(k) || (keep_separated && (shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0))) {
+      CarriedHistory h{p.id[static_cast<std::size_t>(nl.i[k])], p.id[static_cast<std::size_t>(nl.j[k])], shear(k), {}};
+      for (int q = 0; q < max_pair_constants; ++q)
+        h.constants[q] = constants_[static_cast<std::size_t>(q)].empty() ? 0.0 : constants_[static_cast<std::size_t>(q)][k];
+      out.push_back(h);
+    }
   return out;
 }
 
@@ -29,14 +33,14 @@ constexpr std::size_t slot_chunk = 4096;
 // by whichever thread runs the next task (its contents never outlive a task), so it
 // stays in cache; the results do not depend on which thread ran what.
 struct TaskScratch {
-  AlignedVector<int32_t> slot, i, j, separated;
+  AlignedVector<int32_t> slot, i, j, separated, started;
   AlignedVector<double> dx, dy, dz, rsq, ri, rj;
   // The task's particle sums, one 64-byte line per particle (force, torque, padding):
   // a contact's six additions to one particle touch one cache line, not six arrays.
   AlignedVector<double> sums;
   void reserve(std::size_t n, std::size_t particles) {
     if (slot.size() < n) {
-      for (auto* v : {&slot, &i, &j, &separated}) v->resize(n);
+      for (auto* v : {&slot, &i, &j, &separated, &started}) v->resize(n);
       for (auto* v : {&dx, &dy, &dz, &rsq, &ri, &rj}) v->resize(n);
     }
     if (sums.size() < 8 * particles) sums.resize(8 * particles);
@@ -58,33 +62,40 @@ void size_for_slots(V& v, std::size_t n) {
 
 }  // namespace
 
+void PairContacts::set_law_constants(std::size_t k, const NeighborList& nl, const ParticleStore& p,
+                                     const PairForceSettings& s) {
+  const auto a = static_cast<std::size_t>(nl.i[k]);
+  const auto b = static_cast<std::size_t>(nl.j[k]);
+  const MaterialPair& m = materials_[static_cast<std::size_t>(p.material[a] * material_count_ + p.material[b])];
+  const double reff = p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
+  with_contact_law(s.model, [&](auto law) {
+    using Law = decltype(law);
+    const auto c = Law::pair_constants(s.contact, m, reff, effective_mass(p, a, b));
+    for (int q = 0; q < Law::constant_count; ++q) constants_[q][k] = c[static_cast<std::size_t>(q)];
+  });
+}
+
 void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
-                         const std::vector<MaterialPair>& materials, int material_count, const PairForceSettings& s,
-                         const std::vector<CarriedHistory>& carried, const std::vector<int64_t>& index_of_id,
-                         Scheduler& sched) {
+                         const PairForceSettings& s, const std::vector<CarriedHistory>& carried,
+                         const std::vector<int64_t>& index_of_id, Scheduler& sched) {
   const std::size_t n = nl.pair_count();
   // Sized without copying or zeroing (every slot is set in the parallel loop below).
   for (auto* v : {&friction_, &shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) size_for_slots(*v, n);
   size_for_slots(j_side_, n);
   size_for_slots(flag_, n);
 
-  with_contact_law(s.model, [&](auto law) {
-    using Law = decltype(law);
-    for (int c = 0; c < max_pair_constants; ++c) size_for_slots(constants_[c], c < Law::constant_count ? n : 0);
-    sched.for_chunks(n, slot_chunk, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t k = begin; k < end; ++k) {
-        shear_x_[k] = shear_y_[k] = shear_z_[k] = force_x_[k] = force_y_[k] = force_z_[k] = 0;
-        j_side_[k] = JSide{};
-        flag_[k] = 0;
-        const auto a = static_cast<std::size_t>(nl.i[k]);
-        const auto b = static_cast<std::size_t>(nl.j[k]);
-        const MaterialPair& m = materials[static_cast<std::size_t>(p.material[a] * material_count + p.material[b])];
-        const double reff = p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
-        const auto c = Law::pair_constants(s.contact, m, reff, effective_mass(p, a, b));
-        for (int q = 0; q < Law::constant_count; ++q) constants_[q][k] = c[static_cast<std::size_t>(q)];
-        friction_[k] = m.friction;
-      }
-    });
+  const int constant_count = with_contact_law(s.model, [](auto law) { return decltype(law)::constant_count; });
+  for (int c = 0; c < max_pair_constants; ++c) size_for_slots(constants_[c], c < constant_count ? n : 0);
+  sched.for_chunks(n, slot_chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      shear_x_[k] = shear_y_[k] = shear_z_[k] = force_x_[k] = force_y_[k] = force_z_[k] = 0;
+      j_side_[k] = JSide{};
+      flag_[k] = 0;
+      for (int q = 0; q < constant_count; ++q) constants_[q][k] = 0;  // set on first touch
+      const auto a = static_cast<std::size_t>(nl.i[k]);
+      const auto b = static_cast<std::size_t>(nl.j[k]);
+      friction_[k] = materials_[static_cast<std::size_t>(p.material[a] * material_count_ + p.material[b])].friction;
+    }
   });
 
   // Restore histories and touch flags. Each carried pair lands in its own slot.
@@ -113,6 +124,7 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
       shear_x_[kk] = sign * h.shear.x;
       shear_y_[kk] = sign * h.shear.y;
       shear_z_[kk] = sign * h.shear.z;
+      for (int q = 0; q < constant_count; ++q) constants_[q][kk] = h.constants[q];
       flag_[kk] = 1;
     }
   });
@@ -139,12 +151,13 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
       w.reserve(sb - sa + 8, pb - pa);  // + 8: find_touching writes whole groups of 8
       const TouchingList t{w.slot.data(), w.i.data(),   w.j.data(),  w.dx.data(),
                            w.dy.data(),   w.dz.data(),  w.rsq.data(), w.ri.data(), w.rj.data()};
-      std::size_t separated = 0;
+      std::size_t separated = 0, started = 0;
       const std::size_t count =
           s.use_simd ? find_touching<true>(pv, box, nl.i.data(), nl.j.data(), sa, sb, flag_.data(), t,
-                                           w.separated.data(), separated)
+                                           w.separated.data(), separated, w.started.data(), started)
                      : find_touching<false>(pv, box, nl.i.data(), nl.j.data(), sa, sb, flag_.data(), t,
-                                            w.separated.data(), separated);
+                                            w.separated.data(), separated, w.started.data(), started);
+      for (std::size_t q = 0; q < started; ++q) set_law_constants(static_cast<std::size_t>(w.started[q]), nl, p, s);
       for (std::size_t q = 0; q < separated; ++q) {
         const auto k = static_cast<std::size_t>(w.separated[q]);
         j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = JSide{};

@@ -83,6 +83,7 @@ Simulation::Simulation(const Domain& domain, std::vector<Material> materials, co
   for (std::size_t a = 0; a < m; ++a)
     for (std::size_t b = 0; b < m; ++b) material_pairs_[a * m + b] = combine(materials_[a], materials_[b]);
   pair_settings_ = {settings_.model, settings_.contact, settings_.use_simd, settings_.timestep};
+  pairs_.set_materials(material_pairs_, static_cast<int>(m));
 }
 
 void Simulation::add_particle(const ParticleInit& p) {
@@ -163,8 +164,7 @@ void Simulation::rebuild(bool reorder) {
     grid_.bin(store_, domain_, cell);
   }
   neighbors_.build(store_, domain_, grid_, settings_.skin, scheduler_);
-  pairs_.adopt(neighbors_, store_, domain_.minimum_image(), material_pairs_, static_cast<int>(materials_.size()),
-               pair_settings_, carried, index_of_id_, scheduler_);
+  pairs_.adopt(neighbors_, store_, domain_.minimum_image(), pair_settings_, carried, index_of_id_, scheduler_);
 }
 
 void Simulation::compute_forces(bool update_history, bool final_kick) {

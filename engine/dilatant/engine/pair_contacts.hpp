@@ -18,10 +18,12 @@
 
 namespace dilatant {
 
-/// A touching pair's history keyed by particle ids, so it survives reordering.
+/// A touching pair's history keyed by particle ids, so it survives reordering, with
+/// its law constants (computed when it first touched).
 struct CarriedHistory {
   int64_t id_i, id_j;
   Vec3d shear;
+  double constants[max_pair_constants];
 };
 
 struct PairForceSettings {
@@ -40,15 +42,22 @@ class PairContacts {
   std::vector<CarriedHistory> touching_histories(const NeighborList& nl, const ParticleStore& p,
                                                  HistoryMode mode) const;
 
-  /// Sizes the state for a freshly built list, computes each pair's law constants and
-  /// restores the carried histories. `index_of_id` maps ids to current indices. With
+  /// Sizes the state for a freshly built list and restores the carried histories
+  /// with their law constants; the other pairs get theirs when they first touch
+  /// (compute), so the pow of the constants runs once per contact, not per slot and
+  /// rebuild. `index_of_id` maps ids to current indices. With
   /// keep_until_rebuild a history is restored only if the pair overlaps in the current
   /// positions, as LIGGGHTS 3.8's neighbour build does (neigh_gran.cpp); others start
   /// from zero.
-  void adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
-             const std::vector<MaterialPair>& materials, int material_count, const PairForceSettings& s,
+  void adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box, const PairForceSettings& s,
              const std::vector<CarriedHistory>& carried, const std::vector<int64_t>& index_of_id,
              Scheduler& sched);
+
+  /// The combined materials, material_count^2 of them (a, b at a * count + b).
+  void set_materials(const std::vector<MaterialPair>& materials, int material_count) {
+    materials_ = materials;
+    material_count_ = material_count;
+  }
 
   /// Evaluates every touching pair. Each particle's contacts with partners in its
   /// own task are summed into p.f and p.t (overwritten first), in slot order; what a
@@ -85,7 +94,14 @@ class PairContacts {
   Vec3d shear(std::size_t k) const { return {shear_x_[k], shear_y_[k], shear_z_[k]}; }
 
  private:
-  // Per slot: state that persists between steps.
+  /// The law constants of slot k, from its particles and materials (PHYSICS.md).
+  void set_law_constants(std::size_t k, const NeighborList& nl, const ParticleStore& p, const PairForceSettings& s);
+
+  // The combined materials (set_materials).
+  std::vector<MaterialPair> materials_;
+  int material_count_ = 0;
+  // Per slot: state that persists between steps. constants_ are valid for slots that
+  // have touched since the last rebuild (or were carried over as touching).
   AlignedVector<double> constants_[max_pair_constants];
   AlignedVector<double> friction_;
   AlignedVector<double> shear_x_, shear_y_, shear_z_;

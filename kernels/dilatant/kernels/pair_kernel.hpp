@@ -140,11 +140,13 @@ inline bool overlaps(const PairParticleView& p, const MinimumImage& box, const i
 /// Slots [begin, end) of the list (i, j): sets flag[k] to whether the spheres overlap,
 /// appends the overlapping slots to `out` in slot order and returns their number.
 /// `out`'s arrays need room for end - begin + 8 entries (whole groups of 8 are written).
-/// Slots whose flag was set and no longer is are appended to `separated`.
+/// Slots whose flag was set and no longer is are appended to `separated`, slots whose
+/// flag was not set and now is to `started`.
 template <bool UseSimd>
 inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& box, const int32_t* li,
                                  const int32_t* lj, std::size_t begin, std::size_t end, uint8_t* flag,
-                                 TouchingList out, int32_t* separated, std::size_t& separated_count) {
+                                 TouchingList out, int32_t* separated, std::size_t& separated_count,
+                                 int32_t* started, std::size_t& started_count) {
   std::size_t n = 0;
   std::size_t k = begin;
   if constexpr (UseSimd) {
@@ -154,8 +156,11 @@ inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& 
       std::size_t geometry_end = n;
       for (std::size_t b = 0; b < 8; b += simd::width)
         now |= detail::overlap_bits<simd::Batch>(p, box, li, lj, k + b, out, geometry_end) << b;
-      for (unsigned gone = detail::flag_bits(flag + k) & ~now; gone; gone &= gone - 1)
+      const unsigned before = detail::flag_bits(flag + k);
+      for (unsigned gone = before & ~now; gone; gone &= gone - 1)
         separated[separated_count++] = static_cast<int32_t>(k) + __builtin_ctz(gone);
+      for (unsigned fresh = now & ~before; fresh; fresh &= fresh - 1)
+        started[started_count++] = static_cast<int32_t>(k) + __builtin_ctz(fresh);
       std::memcpy(flag + k, &detail::byte_table.bytes[now], 8);
       const auto first = static_cast<int32_t>(k);
       const int32_t slots[8] = {first, first + 1, first + 2, first + 3, first + 4, first + 5, first + 6, first + 7};
@@ -168,6 +173,7 @@ inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& 
     std::size_t geometry_end = n;
     const bool now = detail::overlap_bits<double>(p, box, li, lj, k, out, geometry_end) != 0;
     if (!now && flag[k]) separated[separated_count++] = static_cast<int32_t>(k);
+    if (now && !flag[k]) started[started_count++] = static_cast<int32_t>(k);
     flag[k] = now;
     if (now) {
       out.slot[n] = static_cast<int32_t>(k), out.i[n] = li[k], out.j[n] = lj[k];
