@@ -183,15 +183,25 @@ inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& 
   return n;
 }
 
-template <class Law, class T, class Sink>
-DILATANT_KERNEL void contact_lanes(const ContactSettings& s, const PairParticleView& p, const PairStateView& st, const TouchingList& t, std::size_t c, Sink& sink,
-                                   double dt, bool update_history) {
+/// One batch of contacts' results: forces and the updated tangential history.
+template <class T>
+struct ContactBatch {
+  ContactForces<T> forces;
+  Vec3<T> shear;
+};
+
+/// Evaluates contacts [c, c + lanes of T): reads only, so that the compiler may
+/// interleave two batches (their long sqrt/div chains overlap).
+template <class Law, class T>
+DILATANT_KERNEL ContactBatch<T> evaluate_contacts(const ContactSettings& s, const PairParticleView& p,
+                                                  const PairStateView& st, const TouchingList& t, std::size_t c,
+                                                  double dt, bool update_history) {
   using L = simd::Lanes<T>;
   const int32_t* i = t.i + c;
   const int32_t* j = t.j + c;
   const int32_t* slot = t.slot + c;
   const PairGeometry<T> g{{L::load(t.dx + c), L::load(t.dy + c), L::load(t.dz + c)},
-                         L::load(t.ri + c), L::load(t.rj + c), L::load(t.rsq + c)};
+                          L::load(t.ri + c), L::load(t.rj + c), L::load(t.rsq + c)};
   const T r = simd::sqrt(g.rsq);
   const T rinv = T(1.0) / r;
   const T half(0.5);
@@ -207,30 +217,48 @@ DILATANT_KERNEL void contact_lanes(const ContactSettings& s, const PairParticleV
   T cst[max_pair_constants];
   for (int q = 0; q < Law::constant_count; ++q) cst[q] = L::gather(st.constants[q], slot);
   const T mu = L::gather(st.friction, slot);
-  Vec3<T> shear{L::gather(st.shear_x, slot), L::gather(st.shear_y, slot), L::gather(st.shear_z, slot)};
-
-  const ContactForces<T> f = contact_response<Law, T>(s, cst, mu, kin, shear, dt, update_history);
-
-  if (update_history) {
-    L::scatter(st.shear_x, slot, shear.x);
-    L::scatter(st.shear_y, slot, shear.y);
-    L::scatter(st.shear_z, slot, shear.z);
-  }
-  for_each_lane(c, f, sink);
+  ContactBatch<T> out;
+  out.shear = {L::gather(st.shear_x, slot), L::gather(st.shear_y, slot), L::gather(st.shear_z, slot)};
+  out.forces = contact_response<Law, T>(s, cst, mu, kin, out.shear, dt, update_history);
+  return out;
 }
 
-/// The contact law on touching contacts [0, count): full SIMD batches, then the
-/// remainder with the scalar reference (the two agree bit for bit; tests check it).
+/// Stores a batch's histories and hands each contact's forces to the sink.
+template <class T, class Sink>
+DILATANT_KERNEL void commit_contacts(const PairStateView& st, const TouchingList& t, std::size_t c,
+                                     const ContactBatch<T>& b, Sink& sink, bool update_history) {
+  using L = simd::Lanes<T>;
+  if (update_history) {
+    L::scatter(st.shear_x, t.slot + c, b.shear.x);
+    L::scatter(st.shear_y, t.slot + c, b.shear.y);
+    L::scatter(st.shear_z, t.slot + c, b.shear.z);
+  }
+  for_each_lane(c, b.forces, sink);
+}
+
+/// The contact law on touching contacts [0, count): pairs of full SIMD batches, then
+/// the remainder with the scalar reference (the two agree bit for bit; tests check it).
 /// sink(c, ContactForces<double>) receives contact c's forces, for c = 0, 1, ... in order.
 template <class Law, bool UseSimd, class Sink>
-inline void touching_pair_forces(const ContactSettings& s, const PairParticleView& p, const PairStateView& st, const TouchingList& t, std::size_t count, Sink& sink,
-                                 double dt, bool update_history) {
+inline void touching_pair_forces(const ContactSettings& s, const PairParticleView& p, const PairStateView& st,
+                                 const TouchingList& t, std::size_t count, Sink& sink, double dt,
+                                 bool update_history) {
   std::size_t c = 0;
   if constexpr (UseSimd) {
-    for (; c + simd::width <= count; c += simd::width)
-      contact_lanes<Law, simd::Batch>(s, p, st, t, c, sink, dt, update_history);
+    using B = simd::Batch;
+    constexpr std::size_t w = simd::width;
+    for (; c + 2 * w <= count; c += 2 * w) {
+      const ContactBatch<B> a = evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history);
+      const ContactBatch<B> b = evaluate_contacts<Law, B>(s, p, st, t, c + w, dt, update_history);
+      commit_contacts(st, t, c, a, sink, update_history);
+      commit_contacts(st, t, c + w, b, sink, update_history);
+    }
+    for (; c + w <= count; c += w)
+      commit_contacts(st, t, c, evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history), sink, update_history);
   }
-  for (; c < count; ++c) contact_lanes<Law, double>(s, p, st, t, c, sink, dt, update_history);
+  for (; c < count; ++c)
+    commit_contacts(st, t, c, evaluate_contacts<Law, double>(s, p, st, t, c, dt, update_history), sink,
+                    update_history);
 }
 
 }  // namespace dilatant
