@@ -40,7 +40,7 @@ class NeighborList {
   /// Large enough that most pairs have both particles in one task (see
   /// column_remote_end). The task count is rounded up to a multiple of
   /// task_multiple, so that 2 or 4 threads get equal shares of a small system.
-  static constexpr std::size_t task_slots = 4096;
+  static constexpr std::size_t task_slots = 8192;
   static constexpr std::size_t task_multiple = 4;
 
   AlignedVector<int32_t> i, j;       // slot k pairs particles i[k] < j[k]
