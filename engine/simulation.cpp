@@ -12,6 +12,10 @@ namespace dilatant {
 
 namespace {
 constexpr std::size_t particle_chunk = 1024;
+// The integrator's loops run one after another over blocks this small, so that a
+// block's arrays are still in L1 for the next loop (in a large system they would
+// otherwise come from memory once per loop).
+constexpr std::size_t l1_block = 128;
 
 // Half a velocity Verlet kick. The factors are fix nve/sphere's dt/2/m and
 // dt/2/0.4/(r^2 m), computed with its arithmetic once per particle (the same values
@@ -173,9 +177,8 @@ void Simulation::compute_forces(bool update_history, bool final_kick) {
   const int nmat = static_cast<int>(materials_.size());
   // Per particle, in this order: the pair forces of its own task (already in f and
   // t), what it receives as j from earlier tasks, gravity, walls, the half kick. Each
-  // is its own loop over the chunk, so that the plain ones vectorise.
-  scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
-    ParticleStore& p = store_;
+  // is its own loop over an L1 block, so that the plain ones vectorise.
+  auto finish = [&](ParticleStore& p, std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {
       if (!pairs_.receives_remote_as_j(neighbors_, n)) continue;
       Vec3d f = p.force(n), t = p.torque(n);
@@ -193,6 +196,10 @@ void Simulation::compute_forces(bool update_history, bool final_kick) {
         p.tx[n] = t.x, p.ty[n] = t.y, p.tz[n] = t.z;
       }
     if (final_kick) kick(p, kick_v_.data(), kick_w_.data(), begin, end);
+  };
+  scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t chunk_begin, std::size_t chunk_end) {
+    for (std::size_t begin = chunk_begin; begin < chunk_end; begin += l1_block)
+      finish(store_, begin, std::min(chunk_end, begin + l1_block));
   });
 }
 
@@ -200,10 +207,15 @@ bool Simulation::initial_integrate() {
   const double dt = settings_.timestep;
   ParticleStore& p = store_;
   std::vector<char> moved((p.size() + particle_chunk - 1) / particle_chunk, 0);
-  scheduler_.for_chunks(p.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
-    kick(p, kick_v_.data(), kick_w_.data(), begin, end);
-    drift(p, dt, begin, end);
-    moved[begin / particle_chunk] = neighbors_.moved_beyond_half_skin(p, begin, end);
+  scheduler_.for_chunks(p.size(), particle_chunk, [&](std::size_t chunk_begin, std::size_t chunk_end) {
+    bool any = false;
+    for (std::size_t begin = chunk_begin; begin < chunk_end; begin += l1_block) {
+      const std::size_t end = std::min(chunk_end, begin + l1_block);
+      kick(p, kick_v_.data(), kick_w_.data(), begin, end);
+      drift(p, dt, begin, end);
+      any |= neighbors_.moved_beyond_half_skin(p, begin, end);
+    }
+    moved[chunk_begin / particle_chunk] = any;
   });
   for (Wall& w : walls_)
     if (w.translates) w.origin = w.origin + dt * w.velocity;
