@@ -171,7 +171,7 @@ void Simulation::rebuild(bool reorder) {
   pairs_.adopt(neighbors_, store_, domain_.minimum_image(), pair_settings_, carried, index_of_id_, scheduler_);
 }
 
-void Simulation::compute_forces(bool update_history, bool final_kick) {
+bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_integrate) {
   pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, scheduler_);
   const Vec3d g = settings_.gravity;
   const int nmat = static_cast<int>(materials_.size());
@@ -197,40 +197,59 @@ void Simulation::compute_forces(bool update_history, bool final_kick) {
       }
     if (final_kick) kick(p, kick_v_.data(), kick_w_.data(), begin, end);
   };
+  const bool integrate = final_kick && then_integrate;
+  std::vector<char> moved(integrate ? (store_.size() + particle_chunk - 1) / particle_chunk : 0, 0);
   scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t chunk_begin, std::size_t chunk_end) {
-    for (std::size_t begin = chunk_begin; begin < chunk_end; begin += l1_block)
-      finish(store_, begin, std::min(chunk_end, begin + l1_block));
-  });
-}
-
-bool Simulation::initial_integrate() {
-  const double dt = settings_.timestep;
-  ParticleStore& p = store_;
-  std::vector<char> moved((p.size() + particle_chunk - 1) / particle_chunk, 0);
-  scheduler_.for_chunks(p.size(), particle_chunk, [&](std::size_t chunk_begin, std::size_t chunk_end) {
     bool any = false;
     for (std::size_t begin = chunk_begin; begin < chunk_end; begin += l1_block) {
       const std::size_t end = std::min(chunk_end, begin + l1_block);
-      kick(p, kick_v_.data(), kick_w_.data(), begin, end);
-      drift(p, dt, begin, end);
-      any |= neighbors_.moved_beyond_half_skin(p, begin, end);
+      finish(store_, begin, end);
+      if (integrate) any |= kick_and_drift(begin, end);
     }
+    if (integrate) moved[chunk_begin / particle_chunk] = any;
+  });
+  if (!integrate) return false;
+  translate_walls();
+  return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
+}
+
+bool Simulation::kick_and_drift(std::size_t begin, std::size_t end) {
+  kick(store_, kick_v_.data(), kick_w_.data(), begin, end);
+  drift(store_, settings_.timestep, begin, end);
+  return neighbors_.moved_beyond_half_skin(store_, begin, end);
+}
+
+void Simulation::translate_walls() {
+  for (Wall& w : walls_)
+    if (w.translates) w.origin = w.origin + settings_.timestep * w.velocity;
+}
+
+bool Simulation::initial_integrate() {
+  std::vector<char> moved((store_.size() + particle_chunk - 1) / particle_chunk, 0);
+  scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t chunk_begin, std::size_t chunk_end) {
+    bool any = false;
+    for (std::size_t begin = chunk_begin; begin < chunk_end; begin += l1_block)
+      any |= kick_and_drift(begin, std::min(chunk_end, begin + l1_block));
     moved[chunk_begin / particle_chunk] = any;
   });
-  for (Wall& w : walls_)
-    if (w.translates) w.origin = w.origin + dt * w.velocity;
+  translate_walls();
   return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
 }
 
 void Simulation::run(int64_t steps) {
   setup();
+  // Within a run, a step's last pass also does the next step's first (compute_forces
+  // with then_integrate); the last step of the run ends at the step boundary.
+  bool integrated = false, moved = false;
   for (int64_t s = 0; s < steps; ++s) {
-    if (initial_integrate()) {
+    if (!integrated) moved = initial_integrate();
+    if (moved) {
       const bool reorder = settings_.reorder_every > 0 &&
                            neighbors_.builds() % static_cast<std::size_t>(settings_.reorder_every) == 0;
       rebuild(reorder);
     }
-    compute_forces(true, true);
+    integrated = s + 1 < steps;
+    moved = compute_forces(true, true, integrated);
     ++step_;
     time_ += settings_.timestep;
     if (settings_.health_check_every > 0 && step_ % settings_.health_check_every == 0) check_health("step");

@@ -95,9 +95,18 @@ class Simulation {
  private:
   /// Pair, gravity and wall forces; with `final_kick`, each particle's second half
   /// kick follows as soon as its force is complete (one pass instead of two).
-  void compute_forces(bool update_history, bool final_kick);
+  /// With `then_integrate` (and final_kick), each particle block goes on with the next
+  /// step's first half kick, drift and skin check in the same pass (one pass over
+  /// the particles per step instead of two); returns whether the list must then be
+  /// rebuilt. The arithmetic is that of the two passes, so the bytes are the same.
+  bool compute_forces(bool update_history, bool final_kick, bool then_integrate = false);
   /// First half kick and drift; returns whether the neighbour list must be rebuilt.
   bool initial_integrate();
+  /// The first half kick and drift of particles [begin, end); whether one of them has
+  /// moved beyond half the skin.
+  bool kick_and_drift(std::size_t begin, std::size_t end);
+  /// Walls that translate move by velocity * dt (at the start of a step).
+  void translate_walls();
   void check_health(const char* where);
   void update_index_of_id();
   void update_kick_factors();
