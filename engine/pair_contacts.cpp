@@ -11,8 +11,10 @@ std::vector<CarriedHistory> PairContacts::touching_histories(const NeighborList&
   for (std::size_t k = 0; k < size(); ++k)
     if (touching(k) || (keep_separated && (shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0))) {
       CarriedHistory h{p.id[static_cast<std::size_t>(nl.i[k])], p.id[static_cast<std::size_t>(nl.j[k])], shear(k), {}};
-      for (int q = 0; q < max_pair_constants; ++q)
-        h.constants[q] = constants_[static_cast<std::size_t>(q)].empty() ? 0.0 : constants_[static_cast<std::size_t>(q)][k];
+      for (int q = 0; q < max_pair_constants; ++q) {
+        const AlignedVector<double>& c = constants_[static_cast<std::size_t>(q)];
+        h.constants[q] = c.empty() ? 0.0 : c[k];  // a law uses the first constant_count
+      }
       out.push_back(h);
     }
   return out;
