@@ -5,11 +5,15 @@
 namespace dilatant {
 
 std::vector<CarriedHistory> PairContacts::touching_histories(const NeighborList& nl, const ParticleStore& p,
-                                                             HistoryMode mode) const {
+                                                             HistoryMode mode, Scheduler& sched) const {
   const bool keep_separated = mode == HistoryMode::keep_until_rebuild;
-  std::vector<CarriedHistory> out;
-  for (std::size_t k = 0; k < size(); ++k)
-    if (touching(k) || (keep_separated && (shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0))) {
+  // Collected per chunk of slots in parallel, then joined in chunk order: slot order.
+  constexpr std::size_t chunk = 4096;
+  std::vector<std::vector<CarriedHistory>> parts((size() + chunk - 1) / chunk);
+  sched.for_chunks(size(), chunk, [&](std::size_t begin, std::size_t end) {
+    std::vector<CarriedHistory>& out = parts[begin / chunk];
+    for (std::size_t k = begin; k < end; ++k) {
+      if (!touching(k) && !(keep_separated && (shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0))) continue;
       CarriedHistory h{p.id[static_cast<std::size_t>(nl.i[k])], p.id[static_cast<std::size_t>(nl.j[k])], shear(k), {}};
       for (int q = 0; q < max_pair_constants; ++q) {
         const AlignedVector<double>& c = constants_[static_cast<std::size_t>(q)];
@@ -17,6 +21,12 @@ std::vector<CarriedHistory> PairContacts::touching_histories(const NeighborList&
       }
       out.push_back(h);
     }
+  });
+  std::vector<CarriedHistory> out;
+  std::size_t total = 0;
+  for (const auto& part : parts) total += part.size();
+  out.reserve(total);
+  for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
   return out;
 }
 

@@ -40,7 +40,7 @@ class PairContacts {
   /// last rebuild and kept a non-zero shear after separating (LIGGGHTS 3.8 stores every
   /// pair whose contact flag is set).
   std::vector<CarriedHistory> touching_histories(const NeighborList& nl, const ParticleStore& p,
-                                                 HistoryMode mode) const;
+                                                 HistoryMode mode, Scheduler& sched) const;
 
   /// Sizes the state for a freshly built list and restores the carried histories
   /// with their law constants; the other pairs get theirs when they first touch
