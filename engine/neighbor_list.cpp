@@ -96,32 +96,21 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
       for (int64_t m = row_start[a]; m < row_start[a + 1]; ++m) i[static_cast<std::size_t>(m)] = static_cast<int32_t>(a);
   });
 
-  // Transpose: for each particle, its pairs as j, in increasing pair order. Counted
-  // and filled in parallel (integer atomics: the counts are exact whatever the
-  // interleaving), then each column sorted, which gives the serial order back.
+  // Transpose: for each particle, its pairs as j, in increasing pair order. One
+  // serial counting pass and one filling pass in slot order, which leaves every
+  // column sorted: integer atomics in parallel cost more here, even on one thread,
+  // and bounce cache lines between threads.
   column_start.assign(n + 1, 0);
-  s.for_chunks(pairs, pair_chunk, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k)
-      __atomic_fetch_add(&column_start[static_cast<std::size_t>(j[k]) + 1], 1, __ATOMIC_RELAXED);
-  });
+  for (std::size_t k = 0; k < pairs; ++k) ++column_start[static_cast<std::size_t>(j[k]) + 1];
   for (std::size_t a = 0; a < n; ++a) column_start[a + 1] += column_start[a];
   column_slots.resize(pairs);
   column_of_slot.resize(pairs);
   std::vector<int64_t> fill(column_start.begin(), column_start.end() - 1);
-  s.for_chunks(pairs, pair_chunk, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      const int64_t m = __atomic_fetch_add(&fill[static_cast<std::size_t>(j[k])], 1, __ATOMIC_RELAXED);
-      column_slots[static_cast<std::size_t>(m)] = static_cast<int32_t>(k);
-    }
-  });
-  s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t a = begin; a < end; ++a) {
-      const auto first = column_slots.begin() + column_start[a], last = column_slots.begin() + column_start[a + 1];
-      std::sort(first, last);
-      for (auto m = column_start[a]; m < column_start[a + 1]; ++m)
-        column_of_slot[static_cast<std::size_t>(column_slots[static_cast<std::size_t>(m)])] = static_cast<int32_t>(m);
-    }
-  });
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const int64_t m = fill[static_cast<std::size_t>(j[k])]++;
+    column_slots[static_cast<std::size_t>(m)] = static_cast<int32_t>(k);
+    column_of_slot[k] = static_cast<int32_t>(m);
+  }
 
   // Tasks of whole rows, cut where the running slot count passes t * pairs / tasks.
   const std::size_t tasks =
