@@ -1,0 +1,134 @@
+// The Verlet list against the definition, pair by pair: every i < j within
+// r_i + r_j + skin (minimum image), no pair of two kinematic particles, rows sorted
+// by j, and the transposed columns the exact inverse. The build tests candidates a
+// SIMD batch at a time over runs of x-adjacent cells, with masks for the run's end,
+// for i < j and for kinematic pairs; a brute-force O(N^2) check catches a pair any of
+// them drops or adds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <utility>
+
+#include "dilatant/engine/cell_grid.hpp"
+#include "dilatant/engine/neighbor_list.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/scheduler.hpp"
+
+namespace {
+
+using namespace dilatant;
+
+// Deterministic uniform numbers in [0, 1) (64-bit LCG, top 53 bits).
+struct Lcg {
+  uint64_t s;
+  double next() {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(s >> 11) * 0x1.0p-53;
+  }
+};
+
+struct Case {
+  Domain domain;
+  ParticleStore store;
+  double skin;
+};
+
+// A random polydisperse gas at the study's size spread (0.8-1.2 d), periodic in x
+// and y, bounded in z, a tenth of the particles kinematic. Overlaps are allowed: the
+// list does not care.
+Case random_case(std::size_t n, uint64_t seed) {
+  Case c;
+  const double d = 0.8e-3;
+  c.domain.lo = {0, 0, 0};
+  c.domain.hi = {9.7 * d, 7.3 * d, 8.1 * d};  // not whole cells: the last cell is wider
+  c.domain.periodic = {true, true, false};
+  c.skin = 0.125 * d;
+  Lcg rng{seed};
+  for (std::size_t k = 0; k < n; ++k) {
+    ParticleInit p;
+    p.id = static_cast<int64_t>(k);
+    p.position = {rng.next() * c.domain.hi.x, rng.next() * c.domain.hi.y, rng.next() * c.domain.hi.z};
+    p.radius = 0.5 * d * (0.8 + 0.4 * rng.next());
+    p.group = rng.next() < 0.1 ? Group::kinematic : Group::free;
+    c.store.add(p, 2500.0);
+  }
+  return c;
+}
+
+double distance_sq(const Case& c, std::size_t a, std::size_t b) {
+  const MinimumImage box = c.domain.minimum_image();
+  const double d[3] = {c.store.x[a] - c.store.x[b], c.store.y[a] - c.store.y[b], c.store.z[a] - c.store.z[b]};
+  double s = 0;
+  for (int q = 0; q < 3; ++q) {
+    const double e = d[q] - box.length[q] * std::nearbyint(d[q] * box.inverse[q]);
+    s += e * e;
+  }
+  return s;
+}
+
+// Checks the list built with `threads` threads; returns the number of pairs.
+std::size_t expect_list_matches_definition(const Case& c, int threads) {
+  const ParticleStore& p = c.store;
+  double rmax = 0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  CellGrid grid;
+  grid.bin(p, c.domain, 2 * rmax + c.skin);
+  Scheduler sched(threads);
+  NeighborList nl;
+  nl.build(p, c.domain, grid, c.skin, sched);
+
+  std::set<std::pair<int32_t, int32_t>> expected;
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (std::size_t b = a + 1; b < p.size(); ++b) {
+      if (!p.is_free(a) && !p.is_free(b)) continue;
+      const double cut = p.radius[a] + p.radius[b] + c.skin;
+      if (distance_sq(c, a, b) <= cut * cut) expected.insert({static_cast<int32_t>(a), static_cast<int32_t>(b)});
+    }
+
+  std::set<std::pair<int32_t, int32_t>> listed;
+  for (std::size_t k = 0; k < nl.pair_count(); ++k) {
+    EXPECT_TRUE(listed.insert({nl.i[k], nl.j[k]}).second) << "pair listed twice: " << nl.i[k] << ", " << nl.j[k];
+    if (k > 0 && nl.i[k] == nl.i[k - 1]) {
+      EXPECT_LT(nl.j[k - 1], nl.j[k]) << "row " << nl.i[k] << " not sorted";
+    }
+  }
+  for (const auto& e : expected)
+    EXPECT_TRUE(listed.count(e)) << "missing pair " << e.first << ", " << e.second;
+  for (const auto& l : listed)
+    EXPECT_TRUE(expected.count(l)) << "extra pair " << l.first << ", " << l.second;
+
+  // Rows: particle a's slots are [row_start[a], row_start[a + 1]) and all have i = a.
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (int64_t k = nl.row_start[a]; k < nl.row_start[a + 1]; ++k)
+      EXPECT_EQ(nl.i[static_cast<std::size_t>(k)], static_cast<int32_t>(a));
+  // Columns: particle b's entries are its slots as j, in increasing slot order, and
+  // column_of_slot is the inverse.
+  for (std::size_t b = 0; b < p.size(); ++b)
+    for (int64_t m = nl.column_start[b]; m < nl.column_start[b + 1]; ++m) {
+      const auto k = static_cast<std::size_t>(nl.column_slots[static_cast<std::size_t>(m)]);
+      EXPECT_EQ(nl.j[k], static_cast<int32_t>(b));
+      EXPECT_EQ(nl.column_of_slot[k], m);
+      if (m > nl.column_start[b]) {
+        EXPECT_LT(nl.column_slots[static_cast<std::size_t>(m - 1)], nl.column_slots[static_cast<std::size_t>(m)]);
+      }
+    }
+  EXPECT_EQ(static_cast<std::size_t>(nl.column_start[p.size()]), nl.pair_count());
+  return expected.size();
+}
+
+TEST(NeighborList, MatchesTheDefinitionPairByPair) {
+  // 1500 particles: about 5 per cell, so runs span several batches and end mid-batch.
+  const Case c = random_case(1500, 7);
+  EXPECT_GT(expect_list_matches_definition(c, 1), 2 * c.store.size()) << "the case should be dense";
+  expect_list_matches_definition(c, 2);
+}
+
+TEST(NeighborList, MatchesTheDefinitionWhenSparse) {
+  // A tenth of the density: most cells hold 0 or 1 particle, runs are shorter than a batch.
+  const Case c = random_case(150, 11);
+  EXPECT_GT(expect_list_matches_definition(c, 2), 0u);
+}
+
+}  // namespace
