@@ -171,6 +171,18 @@ void Simulation::rebuild(bool reorder) {
   pairs_.adopt(neighbors_, store_, domain_.minimum_image(), pair_settings_, carried, index_of_id_, scheduler_);
 }
 
+template <class Block>
+bool Simulation::any_particle_block(const Block& block) {
+  std::vector<char> any((store_.size() + particle_chunk - 1) / particle_chunk, 0);
+  scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t chunk_begin, std::size_t chunk_end) {
+    bool a = false;
+    for (std::size_t begin = chunk_begin; begin < chunk_end; begin += l1_block)
+      a |= block(begin, std::min(chunk_end, begin + l1_block));
+    any[chunk_begin / particle_chunk] = a;
+  });
+  return std::any_of(any.begin(), any.end(), [](char c) { return c != 0; });
+}
+
 bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_integrate) {
   pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, scheduler_);
   const Vec3d g = settings_.gravity;
@@ -178,7 +190,8 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
   // Per particle, in this order: the pair forces of its own task (already in f and
   // t), what it receives as j from earlier tasks, gravity, walls, the half kick. Each
   // is its own loop over an L1 block, so that the plain ones vectorise.
-  auto finish = [&](ParticleStore& p, std::size_t begin, std::size_t end) {
+  auto finish = [&](std::size_t begin, std::size_t end) {
+    ParticleStore& p = store_;
     for (std::size_t n = begin; n < end; ++n) {
       if (!pairs_.receives_remote_as_j(neighbors_, n)) continue;
       Vec3d f = p.force(n), t = p.torque(n);
@@ -198,19 +211,12 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
     if (final_kick) kick(p, kick_v_.data(), kick_w_.data(), begin, end);
   };
   const bool integrate = final_kick && then_integrate;
-  std::vector<char> moved(integrate ? (store_.size() + particle_chunk - 1) / particle_chunk : 0, 0);
-  scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t chunk_begin, std::size_t chunk_end) {
-    bool any = false;
-    for (std::size_t begin = chunk_begin; begin < chunk_end; begin += l1_block) {
-      const std::size_t end = std::min(chunk_end, begin + l1_block);
-      finish(store_, begin, end);
-      if (integrate) any |= kick_and_drift(begin, end);
-    }
-    if (integrate) moved[chunk_begin / particle_chunk] = any;
+  const bool moved = any_particle_block([&](std::size_t begin, std::size_t end) {
+    finish(begin, end);
+    return integrate && kick_and_drift(begin, end);
   });
-  if (!integrate) return false;
-  translate_walls();
-  return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
+  if (integrate) translate_walls();
+  return moved;
 }
 
 bool Simulation::kick_and_drift(std::size_t begin, std::size_t end) {
@@ -225,15 +231,10 @@ void Simulation::translate_walls() {
 }
 
 bool Simulation::initial_integrate() {
-  std::vector<char> moved((store_.size() + particle_chunk - 1) / particle_chunk, 0);
-  scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t chunk_begin, std::size_t chunk_end) {
-    bool any = false;
-    for (std::size_t begin = chunk_begin; begin < chunk_end; begin += l1_block)
-      any |= kick_and_drift(begin, std::min(chunk_end, begin + l1_block));
-    moved[chunk_begin / particle_chunk] = any;
-  });
+  const bool moved =
+      any_particle_block([&](std::size_t begin, std::size_t end) { return kick_and_drift(begin, end); });
   translate_walls();
-  return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
+  return moved;
 }
 
 void Simulation::run(int64_t steps) {
