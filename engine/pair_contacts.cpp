@@ -59,6 +59,11 @@ struct TaskScratch {
   }
 };
 
+PairParticleView particle_view(const ParticleStore& p) {
+  return {p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
+          p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data()};
+}
+
 // Makes v hold n elements whose values the caller overwrites. Growing reallocates to
 // n plus an eighth without copying the old contents (resize alone would copy them
 // and double the capacity); shrinking keeps the storage.
@@ -117,8 +122,7 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
     const auto it = std::lower_bound(first, last, b);
     return (it != last && *it == b) ? static_cast<int64_t>(it - nl.j.begin()) : -1;
   };
-  const PairParticleView pv{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
-                            p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data()};
+  const PairParticleView pv = particle_view(p);
   const bool only_overlapping = s.contact.history == HistoryMode::keep_until_rebuild;
   sched.for_chunks(carried.size(), slot_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c) {
@@ -144,8 +148,7 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
 
 void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box,
                            const PairForceSettings& s, bool update_history, Scheduler& sched) {
-  const PairParticleView pv{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
-                            p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data()};
+  const PairParticleView pv = particle_view(p);
   PairStateView sv{};
   for (int c = 0; c < max_pair_constants; ++c) sv.constants[c] = constants_[c].data();
   sv.friction = friction_.data();
