@@ -80,13 +80,14 @@ template <class T>
 DILATANT_KERNEL PairGeometry<T> pair_geometry(const PairParticleView& p, const MinimumImage& box, const int32_t* i,
                                      const int32_t* j) {
   using L = simd::Lanes<T>;
+  const typename L::SortedIndex si = L::sorted_index(i);  // a list's i are in row order
   PairGeometry<T> g;
-  g.d = {L::gather(p.x, i) - L::gather(p.x, j), L::gather(p.y, i) - L::gather(p.y, j),
-         L::gather(p.z, i) - L::gather(p.z, j)};
+  g.d = {L::gather(p.x, si) - L::gather(p.x, j), L::gather(p.y, si) - L::gather(p.y, j),
+         L::gather(p.z, si) - L::gather(p.z, j)};
   g.d.x = g.d.x - T(box.length[0]) * simd::nearest(g.d.x * T(box.inverse[0]));
   g.d.y = g.d.y - T(box.length[1]) * simd::nearest(g.d.y * T(box.inverse[1]));
   g.d.z = g.d.z - T(box.length[2]) * simd::nearest(g.d.z * T(box.inverse[2]));
-  g.ri = L::gather(p.radius, i);
+  g.ri = L::gather(p.radius, si);
   g.rj = L::gather(p.radius, j);
   g.rsq = dot(g.d, g.d);
   return g;
@@ -208,9 +209,10 @@ DILATANT_KERNEL ContactBatch<T> evaluate_contacts(const ContactSettings& s, cons
   ContactKinematics<T> kin;
   kin.en = rinv * g.d;
   kin.deltan = (g.ri + g.rj) - r;
-  kin.vr = {L::gather(p.vx, i) - L::gather(p.vx, j), L::gather(p.vy, i) - L::gather(p.vy, j),
-            L::gather(p.vz, i) - L::gather(p.vz, j)};
-  kin.wi = {L::gather(p.wx, i), L::gather(p.wy, i), L::gather(p.wz, i)};
+  const typename L::SortedIndex si = L::sorted_index(i);  // compacted in slot order: i in row order
+  kin.vr = {L::gather(p.vx, si) - L::gather(p.vx, j), L::gather(p.vy, si) - L::gather(p.vy, j),
+            L::gather(p.vz, si) - L::gather(p.vz, j)};
+  kin.wi = {L::gather(p.wx, si), L::gather(p.wy, si), L::gather(p.wz, si)};
   kin.wj = {L::gather(p.wx, j), L::gather(p.wy, j), L::gather(p.wz, j)};
   kin.cri = g.ri - half * kin.deltan;
   kin.crj = g.rj - half * kin.deltan;

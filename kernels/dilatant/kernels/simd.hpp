@@ -37,9 +37,14 @@ inline bool any(const Mask& m) { return xsimd::any(m); }
 /// particle and slot indices (half the bytes of int64 in the pair list).
 template <class T> struct Lanes;
 template <> struct Lanes<double> {
+  struct SortedIndex {
+    const int32_t* index;
+  };
   static double load(const double* p) { return *p; }
   static void store(double* p, double v) { *p = v; }
   static double gather(const double* base, const int32_t* index) { return base[*index]; }
+  static SortedIndex sorted_index(const int32_t* index) { return {index}; }
+  static double gather(const double* base, const SortedIndex& s) { return base[*s.index]; }
   static void scatter(double* base, const int32_t* index, double v) { base[*index] = v; }
   static unsigned bits(bool m) { return m ? 1u : 0u; }
   static unsigned compress_store(double* out, double v, unsigned mask) {
@@ -62,6 +67,38 @@ template <> struct Lanes<Batch> {
     for (std::size_t l = 0; l < width; ++l) v[l] = base[index[l]];
     return Batch::load_aligned(v);
 #endif
+  }
+  /// Indices in ascending order, such as the i of consecutive slots of a row-ordered
+  /// pair list. When they span fewer than `width` values (in a list with several
+  /// contacts per row, nearly always), gather(base, SortedIndex) takes the lanes from
+  /// one masked load and a permute instead of a gather: a gather costs one load per
+  /// lane. The masked load reads only the span, so it never runs off the array's end.
+  struct SortedIndex {
+    const int32_t* index;
+    bool window;
+#if defined(__AVX512F__)
+    int32_t first;
+    __mmask8 span_mask;
+    __m512i offset;
+#endif
+  };
+  static SortedIndex sorted_index(const int32_t* index) {
+#if defined(__AVX512F__)
+    const int32_t first = index[0];
+    const int32_t span = index[width - 1] - first;
+    const __m256i offset = _mm256_sub_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)),
+                                            _mm256_set1_epi32(first));
+    return {index, span < static_cast<int32_t>(width), first, static_cast<__mmask8>((2u << (span & 7)) - 1),
+            _mm512_cvtepi32_epi64(offset)};
+#else
+    return {index, false};
+#endif
+  }
+  static Batch gather(const double* base, const SortedIndex& s) {
+#if defined(__AVX512F__)
+    if (s.window) return _mm512_permutexvar_pd(s.offset, _mm512_maskz_loadu_pd(s.span_mask, base + s.first));
+#endif
+    return gather(base, s.index);
   }
   static void scatter(double* base, const int32_t* index, const Batch& v) {
 #if defined(__AVX512F__)
