@@ -21,6 +21,9 @@ constexpr std::size_t l1_block = 128;
 // dt/2/0.4/(r^2 m), computed with its arithmetic once per particle (the same values
 // it recomputes every step), and zero for kinematic particles, which keep the
 // velocity they were given.
+// With `twice`, the step's last half kick and the next step's first, which use the
+// same force: the same two additions, in one pass over the velocities.
+template <bool Twice = false>
 void kick(ParticleStore& p, const double* __restrict kv, const double* __restrict kw, std::size_t begin,
           std::size_t end) {
   double* __restrict vx = p.vx.data();
@@ -36,8 +39,15 @@ void kick(ParticleStore& p, const double* __restrict kv, const double* __restric
   const double* __restrict ty = p.ty.data();
   const double* __restrict tz = p.tz.data();
   for (std::size_t n = begin; n < end; ++n) {
-    vx[n] += kv[n] * fx[n], vy[n] += kv[n] * fy[n], vz[n] += kv[n] * fz[n];
-    wx[n] += kw[n] * tx[n], wy[n] += kw[n] * ty[n], wz[n] += kw[n] * tz[n];
+    const double ax = kv[n] * fx[n], ay = kv[n] * fy[n], az = kv[n] * fz[n];
+    const double bx = kw[n] * tx[n], by = kw[n] * ty[n], bz = kw[n] * tz[n];
+    if constexpr (Twice) {
+      vx[n] = (vx[n] + ax) + ax, vy[n] = (vy[n] + ay) + ay, vz[n] = (vz[n] + az) + az;
+      wx[n] = (wx[n] + bx) + bx, wy[n] = (wy[n] + by) + by, wz[n] = (wz[n] + bz) + bz;
+    } else {
+      vx[n] += ax, vy[n] += ay, vz[n] += az;
+      wx[n] += bx, wy[n] += by, wz[n] += bz;
+    }
   }
 }
 
@@ -208,12 +218,18 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
         p.fx[n] = f.x, p.fy[n] = f.y, p.fz[n] = f.z;
         p.tx[n] = t.x, p.ty[n] = t.y, p.tz[n] = t.z;
       }
-    if (final_kick) kick(p, kick_v_.data(), kick_w_.data(), begin, end);
   };
   const bool integrate = final_kick && then_integrate;
   const bool moved = any_particle_block([&](std::size_t begin, std::size_t end) {
     finish(begin, end);
-    return integrate && kick_and_drift(begin, end);
+    if (!final_kick) return false;
+    if (!integrate) {
+      kick(store_, kick_v_.data(), kick_w_.data(), begin, end);
+      return false;
+    }
+    // This step's last half kick, then the next step's first half kick and drift.
+    kick<true>(store_, kick_v_.data(), kick_w_.data(), begin, end);
+    return drift_and_check(begin, end);
   });
   if (integrate) translate_walls();
   return moved;
@@ -221,6 +237,10 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
 
 bool Simulation::kick_and_drift(std::size_t begin, std::size_t end) {
   kick(store_, kick_v_.data(), kick_w_.data(), begin, end);
+  return drift_and_check(begin, end);
+}
+
+bool Simulation::drift_and_check(std::size_t begin, std::size_t end) {
   drift(store_, settings_.timestep, begin, end);
   return neighbors_.moved_beyond_half_skin(store_, begin, end);
 }

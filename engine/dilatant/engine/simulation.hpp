@@ -105,6 +105,8 @@ class Simulation {
   /// The first half kick and drift of particles [begin, end); whether one of them has
   /// moved beyond half the skin.
   bool kick_and_drift(std::size_t begin, std::size_t end);
+  /// The drift alone (after a kick done elsewhere), with the same check.
+  bool drift_and_check(std::size_t begin, std::size_t end);
   /// Walls that translate move by velocity * dt (at the start of a step).
   void translate_walls();
   /// Runs block(begin, end) -> bool over the particles, in L1-sized blocks within
