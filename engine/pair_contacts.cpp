@@ -182,20 +182,27 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
       // after the rows where it is j. A j beyond the task is left for add_remote_as_j.
       double* sum = w.sums.data();
       std::fill(sum, sum + 8 * (pb - pa), 0.0);
-      auto add = [&](std::size_t c, const ContactForces<double>& f) {
-        const auto k = static_cast<std::size_t>(t.slot[c]);
-        force_x_[k] = f.force.x, force_y_[k] = f.force.y, force_z_[k] = f.force.z;
-        double* si = sum + 8 * (static_cast<std::size_t>(t.i[c]) - pa);
-        si[0] += f.force.x, si[1] += f.force.y, si[2] += f.force.z;
-        si[3] += f.torque_i.x, si[4] += f.torque_i.y, si[5] += f.torque_i.z;
-        const auto j = static_cast<std::size_t>(t.j[c]);
-        if (j < pb) {
-          double* sj = sum + 8 * (j - pa);
-          sj[0] -= f.force.x, sj[1] -= f.force.y, sj[2] -= f.force.z;
-          sj[3] += f.torque_j.x, sj[4] += f.torque_j.y, sj[5] += f.torque_j.z;
-        } else {
-          j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {{-f.force.x, -f.force.y, -f.force.z},
-                                                                     {f.torque_j.x, f.torque_j.y, f.torque_j.z}};
+      // A block of contacts at a time, as a plain loop: a callback per contact, with
+      // its forces passed through memory, was a call GCC would not inline well.
+      using B = ContactForceBlock;
+      auto add = [&](std::size_t first, std::size_t n, const B& b) {
+        for (std::size_t q = 0; q < n; ++q) {
+          const std::size_t c = first + q;
+          const auto k = static_cast<std::size_t>(t.slot[c]);
+          const double fx = b.f[B::fx][q], fy = b.f[B::fy][q], fz = b.f[B::fz][q];
+          force_x_[k] = fx, force_y_[k] = fy, force_z_[k] = fz;
+          double* si = sum + 8 * (static_cast<std::size_t>(t.i[c]) - pa);
+          si[0] += fx, si[1] += fy, si[2] += fz;
+          si[3] += b.f[B::tix][q], si[4] += b.f[B::tiy][q], si[5] += b.f[B::tiz][q];
+          const auto j = static_cast<std::size_t>(t.j[c]);
+          if (j < pb) {
+            double* sj = sum + 8 * (j - pa);
+            sj[0] -= fx, sj[1] -= fy, sj[2] -= fz;
+            sj[3] += b.f[B::tjx][q], sj[4] += b.f[B::tjy][q], sj[5] += b.f[B::tjz][q];
+          } else {
+            j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {{-fx, -fy, -fz},
+                                                                       {b.f[B::tjx][q], b.f[B::tjy][q], b.f[B::tjz][q]}};
+          }
         }
       };
       if (s.use_simd)

@@ -11,6 +11,7 @@
 // ranges can run concurrently and the per-particle sums stay in a fixed order.
 #include <cstddef>
 #include <cstdint>
+#include <algorithm>
 #include <cstring>
 #include <type_traits>
 
@@ -52,23 +53,14 @@ struct TouchingList {
   double *dx, *dy, *dz, *rsq, *ri, *rj;
 };
 
-/// Calls each(c + l, forces of lane l) for the lanes of a batch of contact results,
-/// in lane order (for T = double: once, for contact c). Results are consumed where
-/// they are computed, so no per-contact arrays go through memory.
-template <class T, class Each>
-DILATANT_KERNEL void for_each_lane(std::size_t c, const ContactForces<T>& f, Each&& each) {
-  if constexpr (std::is_same_v<T, double>) {
-    each(c, f);
-  } else {
-    alignas(64) double v[9][simd::width];
-    const T* parts[9] = {&f.force.x,    &f.force.y,    &f.force.z,    &f.torque_i.x, &f.torque_i.y,
-                         &f.torque_i.z, &f.torque_j.x, &f.torque_j.y, &f.torque_j.z};
-    for (int q = 0; q < 9; ++q) parts[q]->store_aligned(v[q]);
-    for (std::size_t l = 0; l < simd::width; ++l)
-      each(c + l, ContactForces<double>{{v[0][l], v[1][l], v[2][l]}, {v[3][l], v[4][l], v[5][l]},
-                                        {v[6][l], v[7][l], v[8][l]}});
-  }
-}
+/// The results of a block of consecutive contacts, one array per component, handed
+/// to the sink a block at a time: small enough to stay in L1, large enough that the
+/// sink's loop runs long (it sums a particle's row in registers).
+struct ContactForceBlock {
+  static constexpr std::size_t size = 128;  // a multiple of two batches
+  enum Component { fx, fy, fz, tix, tiy, tiz, tjx, tjy, tjz, components };
+  alignas(64) double f[components][size];
+};
 
 template <class T>
 struct PairGeometry {
@@ -225,42 +217,54 @@ DILATANT_KERNEL ContactBatch<T> evaluate_contacts(const ContactSettings& s, cons
   return out;
 }
 
-/// Stores a batch's histories and hands each contact's forces to the sink.
-template <class T, class Sink>
+/// Stores a batch's histories, and its forces at entry q of the block.
+template <class T>
 DILATANT_KERNEL void commit_contacts(const PairStateView& st, const TouchingList& t, std::size_t c,
-                                     const ContactBatch<T>& b, Sink& sink, bool update_history) {
+                                     const ContactBatch<T>& b, ContactForceBlock& block, std::size_t q,
+                                     bool update_history) {
   using L = simd::Lanes<T>;
   if (update_history) {
     L::scatter(st.shear_x, t.slot + c, b.shear.x);
     L::scatter(st.shear_y, t.slot + c, b.shear.y);
     L::scatter(st.shear_z, t.slot + c, b.shear.z);
   }
-  for_each_lane(c, b.forces, sink);
+  const ContactForces<T>& f = b.forces;
+  const T* parts[ContactForceBlock::components] = {&f.force.x,    &f.force.y,    &f.force.z,
+                                                   &f.torque_i.x, &f.torque_i.y, &f.torque_i.z,
+                                                   &f.torque_j.x, &f.torque_j.y, &f.torque_j.z};
+  for (int k = 0; k < ContactForceBlock::components; ++k) L::store(block.f[k] + q, *parts[k]);
 }
 
-/// The contact law on touching contacts [0, count): pairs of full SIMD batches, then
-/// the remainder with the scalar reference (the two agree bit for bit; tests check it).
-/// sink(c, ContactForces<double>) receives contact c's forces, for c = 0, 1, ... in order.
+/// The contact law on touching contacts [0, count), a block at a time: pairs of full
+/// SIMD batches, then the block's remainder with the scalar reference (the two agree
+/// bit for bit; tests check it). sink(first, n, block) receives the forces of contacts
+/// [first, first + n), for the blocks in order.
 template <class Law, bool UseSimd, class Sink>
 inline void touching_pair_forces(const ContactSettings& s, const PairParticleView& p, const PairStateView& st,
                                  const TouchingList& t, std::size_t count, Sink& sink, double dt,
                                  bool update_history) {
-  std::size_t c = 0;
-  if constexpr (UseSimd) {
-    using B = simd::Batch;
-    constexpr std::size_t w = simd::width;
-    for (; c + 2 * w <= count; c += 2 * w) {
-      const ContactBatch<B> a = evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history);
-      const ContactBatch<B> b = evaluate_contacts<Law, B>(s, p, st, t, c + w, dt, update_history);
-      commit_contacts(st, t, c, a, sink, update_history);
-      commit_contacts(st, t, c + w, b, sink, update_history);
+  ContactForceBlock block;
+  for (std::size_t first = 0; first < count; first += ContactForceBlock::size) {
+    const std::size_t end = std::min(count, first + ContactForceBlock::size);
+    std::size_t c = first;
+    if constexpr (UseSimd) {
+      using B = simd::Batch;
+      constexpr std::size_t w = simd::width;
+      for (; c + 2 * w <= end; c += 2 * w) {
+        const ContactBatch<B> a = evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history);
+        const ContactBatch<B> b = evaluate_contacts<Law, B>(s, p, st, t, c + w, dt, update_history);
+        commit_contacts(st, t, c, a, block, c - first, update_history);
+        commit_contacts(st, t, c + w, b, block, c + w - first, update_history);
+      }
+      for (; c + w <= end; c += w)
+        commit_contacts(st, t, c, evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history), block, c - first,
+                        update_history);
     }
-    for (; c + w <= count; c += w)
-      commit_contacts(st, t, c, evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history), sink, update_history);
+    for (; c < end; ++c)
+      commit_contacts(st, t, c, evaluate_contacts<Law, double>(s, p, st, t, c, dt, update_history), block,
+                      c - first, update_history);
+    sink(first, end - first, block);
   }
-  for (; c < count; ++c)
-    commit_contacts(st, t, c, evaluate_contacts<Law, double>(s, p, st, t, c, dt, update_history), sink,
-                    update_history);
 }
 
 }  // namespace dilatant
