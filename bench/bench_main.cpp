@@ -59,7 +59,7 @@ void BM_PairKernel(benchmark::State& state) {
   Scheduler sched(threads);
 
   for (auto _ : state) {
-    pc.compute(nl, p, box, fs, true, sched);
+    pc.compute(nl, p, box, fs, true, true, sched);
     benchmark::ClobberMemory();
   }
   const double n = static_cast<double>(p.size()), it = static_cast<double>(state.iterations());

@@ -1,6 +1,7 @@
 #include "dilatant/engine/pair_contacts.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 namespace dilatant {
 
@@ -147,7 +148,8 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
 }
 
 void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box,
-                           const PairForceSettings& s, bool update_history, Scheduler& sched) {
+                           const PairForceSettings& s, bool update_history, bool record_forces,
+                           Scheduler& sched) {
   const PairParticleView pv = particle_view(p);
   PairStateView sv{};
   for (int c = 0; c < max_pair_constants; ++c) sv.constants[c] = constants_[c].data();
@@ -185,12 +187,13 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
       // A block of contacts at a time, as a plain loop: a callback per contact, with
       // its forces passed through memory, was a call GCC would not inline well.
       using B = ContactForceBlock;
+      auto evaluate = [&](auto record) {
       auto add = [&](std::size_t first, std::size_t n, const B& b) {
         for (std::size_t q = 0; q < n; ++q) {
           const std::size_t c = first + q;
           const auto k = static_cast<std::size_t>(t.slot[c]);
           const double fx = b.f[B::fx][q], fy = b.f[B::fy][q], fz = b.f[B::fz][q];
-          force_x_[k] = fx, force_y_[k] = fy, force_z_[k] = fz;
+          if constexpr (decltype(record)::value) force_x_[k] = fx, force_y_[k] = fy, force_z_[k] = fz;
           double* si = sum + 8 * (static_cast<std::size_t>(t.i[c]) - pa);
           si[0] += fx, si[1] += fy, si[2] += fz;
           si[3] += b.f[B::tix][q], si[4] += b.f[B::tiy][q], si[5] += b.f[B::tiz][q];
@@ -209,6 +212,12 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
         touching_pair_forces<Law, true>(s.contact, pv, sv, t, count, add, s.timestep, update_history);
       else
         touching_pair_forces<Law, false>(s.contact, pv, sv, t, count, add, s.timestep, update_history);
+      };
+      // Recording each contact's force for output costs three stores per contact.
+      if (record_forces)
+        evaluate(std::true_type{});
+      else
+        evaluate(std::false_type{});
       for (std::size_t n = pa; n < pb; ++n) {
         const double* sn = sum + 8 * (n - pa);
         p.fx[n] = sn[0], p.fy[n] = sn[1], p.fz[n] = sn[2], p.tx[n] = sn[3], p.ty[n] = sn[4], p.tz[n] = sn[5];

@@ -194,7 +194,11 @@ bool Simulation::any_particle_block(const Block& block) {
 }
 
 bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_integrate) {
-  pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, scheduler_);
+  // The contact forces kept for output are those of a run's last step: within a run
+  // no one reads them.
+  const bool record_forces = !(final_kick && then_integrate);
+  pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, record_forces,
+                 scheduler_);
   const Vec3d g = settings_.gravity;
   const int nmat = static_cast<int>(materials_.size());
   // Per particle, in this order: the pair forces of its own task (already in f and

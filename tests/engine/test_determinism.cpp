@@ -40,6 +40,8 @@ constexpr std::size_t particle_count = 7400;
 
 struct BedRun {
   std::vector<double> bytes;  // x, v, w by id
+  std::vector<double> contact_forces;  // id_i, id_j, force of each pair contact, by ids
+  double record_mismatch;  // largest |f - sum of its contact records| / their sizes' sum (or |f|)
   std::size_t contacts;
   double solid_fraction;  // between the wall planes' centres
   double seconds;
@@ -106,7 +108,31 @@ BedRun run_bed(int threads, int64_t steps, int64_t per_call = 0) {
   const auto t1 = std::chrono::steady_clock::now();
   BedRun out;
   out.seconds = std::chrono::duration<double>(t1 - t0).count();
-  out.contacts = sim.pair_contact_records().size();
+  std::vector<dilatant::PairContactRecord> records = sim.pair_contact_records();
+  out.contacts = records.size();
+  std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
+    return a.id_i != b.id_i ? a.id_i < b.id_i : a.id_j < b.id_j;
+  });
+  for (const auto& c : records)
+    for (double v : {double(c.id_i), double(c.id_j), c.force_on_i.x, c.force_on_i.y, c.force_on_i.z})
+      out.contact_forces.push_back(v);
+  // Without gravity or walls, a particle's force is the sum of its contact records.
+  std::vector<Vec3d> sum(static_cast<std::size_t>(id), Vec3d{0, 0, 0});
+  std::vector<double> size(static_cast<std::size_t>(id), 0.0);
+  for (const auto& c : records) {
+    const auto a = static_cast<std::size_t>(c.id_i), b = static_cast<std::size_t>(c.id_j);
+    sum[a] = sum[a] + c.force_on_i, sum[b] = sum[b] - c.force_on_i;
+    const double f = std::sqrt(dot(c.force_on_i, c.force_on_i));
+    size[a] += f, size[b] += f;
+  }
+  out.record_mismatch = 0;
+  for (int64_t q = 0; q < id; ++q) {
+    const std::size_t n = sim.index_of(q), k = static_cast<std::size_t>(q);
+    const Vec3d f = sim.particles().force(n), d = f - sum[k];
+    const double scale = std::max(size[k], std::sqrt(dot(f, f)));
+    if (!sim.particles().is_free(n) || scale == 0) continue;
+    out.record_mismatch = std::max(out.record_mismatch, std::sqrt(dot(d, d)) / scale);
+  }
   out.solid_fraction = volume / (d.length(0) * d.length(1) * (nz - 1) * plane_gap);
   const auto& p = sim.particles();
   out.bytes.reserve(static_cast<std::size_t>(id) * 9);
@@ -152,14 +178,22 @@ TEST(Determinism, ShearedBed7400ThreadsAndRerun) {
 // A run split into calls of any length gives the same bytes as one call: nothing
 // that run() keeps between its steps (rebuild decisions, health-check cadence, a
 // pass shared by two steps, should one come back) may depend on where calls end.
+// The contact forces kept for output too: a run records them on its last step
+// only, so a stale record would differ from the step-by-step run's.
 TEST(Determinism, OneCallAndStepByStepAgree) {
   const int64_t steps = 300;
   const BedRun together = run_bed(1, steps);
   const BedRun step_by_step = run_bed(1, steps, 1);
   const BedRun in_sevens = run_bed(2, steps, 7);
-  for (const BedRun* other : {&step_by_step, &in_sevens}) {
+  for (const BedRun* other : {&together, &step_by_step, &in_sevens}) {
     const std::size_t k = first_difference(together, *other);
     EXPECT_EQ(k, together.bytes.size()) << "first difference: particle id " << k / 9 << ", field " << k % 9;
+    // The same additions in another order: a few ulps of the largest term, far below
+    // what the forces change in one step of this sheared bed.
+    EXPECT_LT(other->record_mismatch, 1e-12);
+    ASSERT_EQ(together.contact_forces.size(), other->contact_forces.size());
+    EXPECT_EQ(0, std::memcmp(together.contact_forces.data(), other->contact_forces.data(),
+                             together.contact_forces.size() * sizeof(double)));
   }
 }
 

@@ -61,9 +61,10 @@ class PairContacts {
 
   /// Evaluates every touching pair. Each particle's contacts with partners in its
   /// own task are summed into p.f and p.t (overwritten first), in slot order; what a
-  /// particle receives from pairs of earlier tasks waits for add_remote_as_j.
+  /// particle receives from pairs of earlier tasks waits for add_remote_as_j. With
+  /// record_forces, each touching slot's force is kept for force(k) (output).
   void compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box, const PairForceSettings& s,
-               bool update_history, Scheduler& sched);
+               bool update_history, bool record_forces, Scheduler& sched);
 
   /// Checkpointing: all per-slot state, exactly.
   void save(BinaryWriter& w) const;
@@ -89,7 +90,7 @@ class PairContacts {
 
   std::size_t size() const { return flag_.size(); }
   bool touching(std::size_t k) const { return flag_[k] != 0; }
-  /// Force on i of a touching slot (N).
+  /// Force on i of a touching slot (N), as of the last compute with record_forces.
   Vec3d force(std::size_t k) const { return {force_x_[k], force_y_[k], force_z_[k]}; }
   Vec3d shear(std::size_t k) const { return {shear_x_[k], shear_y_[k], shear_z_[k]}; }
 
