@@ -128,10 +128,10 @@ BedRun run_bed(int threads, int64_t steps, int64_t per_call = 0) {
   out.record_mismatch = 0;
   for (int64_t q = 0; q < id; ++q) {
     const std::size_t n = sim.index_of(q), k = static_cast<std::size_t>(q);
-    const Vec3d f = sim.particles().force(n), d = f - sum[k];
+    const Vec3d f = sim.particles().force(n), miss = f - sum[k];
     const double scale = std::max(size[k], std::sqrt(dot(f, f)));
     if (!sim.particles().is_free(n) || scale == 0) continue;
-    out.record_mismatch = std::max(out.record_mismatch, std::sqrt(dot(d, d)) / scale);
+    out.record_mismatch = std::max(out.record_mismatch, std::sqrt(dot(miss, miss)) / scale);
   }
   out.solid_fraction = volume / (d.length(0) * d.length(1) * (nz - 1) * plane_gap);
   const auto& p = sim.particles();
