@@ -115,13 +115,16 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   // Tasks of whole rows, cut where the running slot count passes t * pairs / tasks.
   const std::size_t tasks =
       std::max<std::size_t>(1, (pairs + task_slots * task_multiple - 1) / (task_slots * task_multiple)) * task_multiple;
+  // At most `tasks` of them: the particles after the last pair (often a kinematic
+  // wall's, which have no pairs among themselves) join the last task rather than make
+  // a task without pairs, which would leave one thread of two a task short.
   task_start.assign(1, 0);
-  for (std::size_t a = 0; a < n; ++a) {
+  for (std::size_t a = 0; a < n && task_start.size() < tasks; ++a) {
     const auto cut = static_cast<int64_t>(pairs * task_start.size() / tasks);
     if (row_start[a + 1] >= cut && row_start[a + 1] > row_start[task_start.back()] && a + 1 < n)
       task_start.push_back(a + 1);
   }
-  if (task_start.back() != n) task_start.push_back(n);
+  task_start.push_back(n);
 
   // Columns are in slot order, i.e. by increasing i: the pairs whose i lies in an
   // earlier task than n come first.
