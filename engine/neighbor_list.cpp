@@ -60,7 +60,13 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
         const int32_t* run_end = c + 1;
         while (run_end != cells_end && *run_end == run_end[-1] + 1) ++run_end;
         const std::size_t last = grid.first_of(static_cast<std::size_t>(run_end[-1]) + 1);
-        const std::size_t start = grid.first_of(static_cast<std::size_t>(*c));
+        // The run's leading cells whose particles all come before a hold no partner
+        // (j > a): a cell lists its particles in increasing index order, so its last
+        // is its largest. In a store sorted by cell, that is about half the stencil.
+        while (c != run_end && (grid.particles_in(static_cast<std::size_t>(*c)) == 0 ||
+                                bindex[grid.first_of(static_cast<std::size_t>(*c) + 1) - 1] <= static_cast<int32_t>(a)))
+          ++c;
+        const std::size_t start = c == run_end ? last : grid.first_of(static_cast<std::size_t>(*c));
         c = run_end;
         for (std::size_t m = start; m < last; m += width) {
           Batch dx = xa - Batch::load_unaligned(&bx[m]);
