@@ -38,16 +38,15 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   for (std::size_t l = 0; l < width; ++l) lane_of[l] = static_cast<double>(l);
   const Batch lane = Batch::load_aligned(lane_of);
 
+  // A row has at most 27 cells' worth of candidates.
+  std::size_t fullest = 0;
+  for (std::size_t c = 0; c < grid.cell_count(); ++c) fullest = std::max(fullest, grid.particles_in(c));
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
     std::vector<int32_t>& out = chunk_j[begin / chunk];
+    std::vector<int32_t> row_buffer(27 * fullest + 8);  // compress_store8 writes 8
     for (std::size_t a = begin; a < end; ++a) {
       const std::size_t cell = grid.cell_of_particle(a);
-      std::size_t candidates = 0;
-      for (const int32_t* c = grid.neighbours_begin(cell); c != grid.neighbours_end(cell); ++c)
-        candidates += grid.particles_in(static_cast<std::size_t>(*c));
-      const std::size_t first = out.size();
-      out.resize(first + candidates + 8);  // compress_store8 writes 8
-      int32_t* row = out.data() + first;
+      int32_t* row = row_buffer.data();
       std::size_t found = 0;
       const Batch xa(p.x[a]), ya(p.y[a]), za(p.z[a]), ra(p.radius[a]), skin_b(skin), self(static_cast<double>(a));
       const Batch a_free(p.is_free(a) ? 1.0 : 0.0), zero(0.0);
@@ -82,9 +81,9 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
           found += simd::compress_store8(row + found, &bindex[m], simd::Lanes<Batch>::bits(keep));
         }
       }
-      out.resize(first + found);
       // Rows sorted by j: a canonical order that does not depend on the cell layout.
-      std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+      std::sort(row, row + found);
+      out.insert(out.end(), row, row + found);
       count[a + 1] = static_cast<int64_t>(found);
     }
   });
