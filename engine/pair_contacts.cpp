@@ -5,12 +5,12 @@
 
 namespace dilatant {
 
-std::vector<CarriedHistory> PairContacts::touching_histories(const NeighborList& nl, const ParticleStore& p,
-                                                             HistoryMode mode, Scheduler& sched) const {
+CarriedHistories PairContacts::touching_histories(const NeighborList& nl, const ParticleStore& p, HistoryMode mode,
+                                                  Scheduler& sched) const {
   const bool keep_separated = mode == HistoryMode::keep_until_rebuild;
-  // Collected per chunk of slots in parallel, then joined in chunk order: slot order.
+  // Collected per chunk of slots in parallel.
   constexpr std::size_t chunk = 4096;
-  std::vector<std::vector<CarriedHistory>> parts((size() + chunk - 1) / chunk);
+  CarriedHistories parts((size() + chunk - 1) / chunk);
   sched.for_chunks(size(), chunk, [&](std::size_t begin, std::size_t end) {
     std::vector<CarriedHistory>& out = parts[begin / chunk];
     for (std::size_t k = begin; k < end; ++k) {
@@ -23,12 +23,7 @@ std::vector<CarriedHistory> PairContacts::touching_histories(const NeighborList&
       out.push_back(h);
     }
   });
-  std::vector<CarriedHistory> out;
-  std::size_t total = 0;
-  for (const auto& part : parts) total += part.size();
-  out.reserve(total);
-  for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
-  return out;
+  return parts;
 }
 
 namespace {
@@ -94,7 +89,7 @@ void PairContacts::set_law_constants(std::size_t k, const NeighborList& nl, cons
 }
 
 void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
-                         const PairForceSettings& s, const std::vector<CarriedHistory>& carried,
+                         const PairForceSettings& s, const CarriedHistories& carried,
                          const std::vector<int64_t>& index_of_id, Scheduler& sched) {
   const std::size_t n = nl.pair_count();
   // Sized without copying or zeroing (every slot is set in the parallel loop below).
@@ -125,9 +120,8 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
   };
   const PairParticleView pv = particle_view(p);
   const bool only_overlapping = s.contact.history == HistoryMode::keep_until_rebuild;
-  sched.for_chunks(carried.size(), slot_chunk, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t c = begin; c < end; ++c) {
-      const CarriedHistory& h = carried[c];
+  sched.for_chunks(carried.size(), 1, [&](std::size_t part, std::size_t) {
+    for (const CarriedHistory& h : carried[part]) {
       const auto a = static_cast<int32_t>(index_of_id[static_cast<std::size_t>(h.id_i)]);
       const auto b = static_cast<int32_t>(index_of_id[static_cast<std::size_t>(h.id_j)]);
       // The pair may now be stored the other way round: shear flips sign with i and j.

@@ -156,7 +156,7 @@ void Simulation::setup() {
 }
 
 void Simulation::rebuild(bool reorder) {
-  std::vector<CarriedHistory> carried =
+  const CarriedHistories carried =
       pairs_.touching_histories(neighbors_, store_, pair_settings_.contact.history, scheduler_);
   scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {

@@ -25,6 +25,9 @@ struct CarriedHistory {
   Vec3d shear;
   double constants[max_pair_constants];
 };
+/// The carried histories in slot order, in the chunks they were collected in (joining
+/// them would be a serial copy of every record).
+using CarriedHistories = std::vector<std::vector<CarriedHistory>>;
 
 struct PairForceSettings {
   ContactModel model = ContactModel::hooke;
@@ -39,8 +42,8 @@ class PairContacts {
   /// last force evaluation; with keep_until_rebuild also those that touched since the
   /// last rebuild and kept a non-zero shear after separating (LIGGGHTS 3.8 stores every
   /// pair whose contact flag is set).
-  std::vector<CarriedHistory> touching_histories(const NeighborList& nl, const ParticleStore& p,
-                                                 HistoryMode mode, Scheduler& sched) const;
+  CarriedHistories touching_histories(const NeighborList& nl, const ParticleStore& p, HistoryMode mode,
+                                      Scheduler& sched) const;
 
   /// Sizes the state for a freshly built list and restores the carried histories
   /// with their law constants; the other pairs get theirs when they first touch
@@ -50,7 +53,7 @@ class PairContacts {
   /// positions, as LIGGGHTS 3.8's neighbour build does (neigh_gran.cpp); others start
   /// from zero.
   void adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box, const PairForceSettings& s,
-             const std::vector<CarriedHistory>& carried, const std::vector<int64_t>& index_of_id,
+             const CarriedHistories& carried, const std::vector<int64_t>& index_of_id,
              Scheduler& sched);
 
   /// The combined materials, material_count^2 of them (a, b at a * count + b).
