@@ -5,8 +5,8 @@
 //                         geometry the test computed (vpcompress on AVX-512).
 //   touching_pair_forces: the contact law on the compacted slots only (in dense
 //                         flow about half the list), reading that geometry instead of
-//                         gathering positions again; each result handed to a sink
-//                         in contact order.
+//                         gathering positions again; the results handed to a sink
+//                         a block of contacts at a time, in contact order.
 // Both write per-slot or per-contact results only, never per-particle ones, so
 // ranges can run concurrently and the per-particle sums stay in a fixed order.
 #include <cstddef>
@@ -55,7 +55,7 @@ struct TouchingList {
 
 /// The results of a block of consecutive contacts, one array per component, handed
 /// to the sink a block at a time: small enough to stay in L1, large enough that the
-/// sink's loop runs long (it sums a particle's row in registers).
+/// sink's loop runs long.
 struct ContactForceBlock {
   static constexpr std::size_t size = 128;  // a multiple of two batches
   enum Component { fx, fy, fz, tix, tiy, tiz, tjx, tjy, tjz, components };
