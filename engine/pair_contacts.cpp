@@ -93,7 +93,10 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
                          const std::vector<int64_t>& index_of_id, Scheduler& sched) {
   const std::size_t n = nl.pair_count();
   // Sized without copying or zeroing (every slot is set in the parallel loop below).
-  for (auto* v : {&friction_, &shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) size_for_slots(*v, n);
+  for (auto* v : {&shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) size_for_slots(*v, n);
+  // One material: one friction for every pair, and no per-slot array to fill and read.
+  const bool per_slot_friction = material_count_ > 1;
+  size_for_slots(friction_, per_slot_friction ? n : 0);
   size_for_slots(j_side_, n);
   size_for_slots(flag_, n);
 
@@ -107,7 +110,8 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
       for (int q = 0; q < constant_count; ++q) constants_[q][k] = 0;  // set on first touch
       const auto a = static_cast<std::size_t>(nl.i[k]);
       const auto b = static_cast<std::size_t>(nl.j[k]);
-      friction_[k] = materials_[static_cast<std::size_t>(p.material[a] * material_count_ + p.material[b])].friction;
+      if (per_slot_friction)
+        friction_[k] = materials_[static_cast<std::size_t>(p.material[a] * material_count_ + p.material[b])].friction;
     }
   });
 
@@ -147,7 +151,8 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
   const PairParticleView pv = particle_view(p);
   PairStateView sv{};
   for (int c = 0; c < max_pair_constants; ++c) sv.constants[c] = constants_[c].data();
-  sv.friction = friction_.data();
+  sv.friction = material_count_ > 1 ? friction_.data() : nullptr;
+  sv.uniform_friction = materials_.empty() ? 0.0 : materials_.front().friction;
   sv.shear_x = shear_x_.data(), sv.shear_y = shear_y_.data(), sv.shear_z = shear_z_.data();
   const bool zero_separated = s.contact.history == HistoryMode::zero_on_separation;
   const std::size_t tasks = nl.task_start.size() - 1;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "physics_support.hpp"
@@ -90,12 +91,19 @@ Impact wall_impact(double vn, double vt, bool limit_force) {
 }
 
 // Two free 0.8 mm spheres, normal along x, relative normal speed vn and relative
-// tangential speed vt (along y).
-Impact pair_impact(double vn, double vt, bool limit_force) {
-  Simulation sim(box(), {dtest::table1()}, settings(limit_force));
+// tangential speed vt (along y). With `unlike`, the second is of a second material
+// whose friction differs (0.2 and 0.6: the pair's mean is still mu), which takes the
+// pair loop's per-slot friction rather than its one-material shortcut.
+Impact pair_impact(double vn, double vt, bool limit_force, bool unlike = false) {
+  dilatant::Material low = dtest::table1(), high = dtest::table1();
+  low.friction = mu - 0.2, high.friction = mu + 0.2;
+  const std::vector<dilatant::Material> materials =
+      unlike ? std::vector<dilatant::Material>{low, high} : std::vector<dilatant::Material>{dtest::table1()};
+  Simulation sim(box(), materials, settings(limit_force));
   const double c = 0.005, dt = sim.settings().timestep, gap = 2.5 * vn * dt;
-  sim.add_particle({1, {c - radius - 0.5 * gap, c, c}, {0.5 * vn, 0.5 * vt, 0}, {0, 0, 0}, radius});
-  sim.add_particle({2, {c + radius + 0.5 * gap, c, c}, {-0.5 * vn, -0.5 * vt, 0}, {0, 0, 0}, radius});
+  const int second = unlike ? 1 : 0;
+  sim.add_particle({1, {c - radius - 0.5 * gap, c, c}, {0.5 * vn, 0.5 * vt, 0}, {0, 0, 0}, radius, 0});
+  sim.add_particle({2, {c + radius + 0.5 * gap, c, c}, {-0.5 * vn, -0.5 * vt, 0}, {0, 0, 0}, radius, second});
   Impact out{};
   out.mass = dtest::sphere_mass(radius);
   out.v_before = {vn, vt, 0};
@@ -222,13 +230,14 @@ TEST(Oblique, PairSticking) {
 }
 
 TEST(Oblique, PairSliding) {
-  for (bool limit : {false, true}) {
-    SCOPED_TRACE(limit);
-    const Impact im = pair_impact(1.0, 3.0, limit);
-    // The normal turns by ~0.07 rad as the spheres slide past each other, so the
-    // impulses are compared along the path, not on fixed axes.
-    expect_sliding(im, 0.5 * im.mass, limit, nullptr, nullptr);
-  }
+  for (bool limit : {false, true})
+    for (bool unlike : {false, true}) {
+      SCOPED_TRACE(std::string("limitForce ") + (limit ? "on" : "off") + (unlike ? ", unlike materials" : ""));
+      const Impact im = pair_impact(1.0, 3.0, limit, unlike);
+      // The normal turns by ~0.07 rad as the spheres slide past each other, so the
+      // impulses are compared along the path, not on fixed axes.
+      expect_sliding(im, 0.5 * im.mass, limit, nullptr, nullptr);
+    }
 }
 
 // ---- history across forced rebuilds -------------------------------------------------

@@ -40,7 +40,8 @@ struct MinimumImage {
 /// Per-slot state of the pair list: law constants and tangential history.
 struct PairStateView {
   const double* constants[max_pair_constants];
-  const double* friction;
+  const double* friction;   // per slot; null when every pair has uniform_friction
+  double uniform_friction;
   double *shear_x, *shear_y, *shear_z;
 };
 
@@ -210,7 +211,7 @@ DILATANT_KERNEL ContactBatch<T> evaluate_contacts(const ContactSettings& s, cons
   kin.crj = g.rj - half * kin.deltan;
   T cst[max_pair_constants];
   for (int q = 0; q < Law::constant_count; ++q) cst[q] = L::gather(st.constants[q], slot);
-  const T mu = L::gather(st.friction, slot);
+  const T mu = st.friction ? L::gather(st.friction, slot) : T(st.uniform_friction);
   ContactBatch<T> out;
   out.shear = {L::gather(st.shear_x, slot), L::gather(st.shear_y, slot), L::gather(st.shear_z, slot)};
   out.forces = contact_response<Law, T>(s, cst, mu, kin, out.shear, dt, update_history);
