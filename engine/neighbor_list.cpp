@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 
 #include "dilatant/kernels/simd.hpp"
 
@@ -147,8 +149,32 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t a = begin; a < end; ++a) x0_[a] = p.x[a], y0_[a] = p.y[a], z0_[a] = p.z[a];
   });
+  block_bound_.assign((n + check_block - 1) / check_block, 0.0);
   skin_ = skin;
   ++builds_;
+}
+
+bool NeighborList::moved_in_block(const ParticleStore& p, std::size_t begin, std::size_t end, double step) {
+  if (x0_.size() != p.size()) return true;
+  double& bound = block_bound_[begin / check_block];
+  // NaN in `step` goes on to the measurement, which reports it as moved.
+  const double grown = bound + step;
+  const double half_skin = 0.5 * skin_;
+  if (grown < half_skin * (1 - 1e-9)) {  // margin: the measurement's own rounding
+    bound = grown;
+    return false;
+  }
+  const double limit = 0.25 * skin_ * skin_;
+  double largest = 0;
+  bool moved = false;
+  for (std::size_t a = begin; a < end; ++a) {
+    const double dx = p.x[a] - x0_[a], dy = p.y[a] - y0_[a], dz = p.z[a] - z0_[a];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    moved |= !(d2 <= limit);  // NaN too, as moved_beyond_half_skin
+    largest = std::max(largest, d2);
+  }
+  bound = std::sqrt(largest) * (1 + 1e-12);
+  return moved;
 }
 
 bool NeighborList::moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const {
@@ -177,6 +203,8 @@ void NeighborList::load(BinaryReader& r) {
   r.array(i), r.array(j), r.array(row_start), r.array(column_start), r.array(column_slots), r.array(column_of_slot), r.array(column_remote_end), r.array(task_start);
   r.array(x0_), r.array(y0_), r.array(z0_);
   r.value(skin_), r.value(builds_);
+  // Not stored: unknown until measured, so the first check of each block measures.
+  block_bound_.assign((x0_.size() + check_block - 1) / check_block, std::numeric_limits<double>::infinity());
 }
 
 }  // namespace dilatant

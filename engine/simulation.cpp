@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <unordered_set>
 
@@ -16,6 +17,8 @@ constexpr std::size_t particle_chunk = 1024;
 // block's arrays are still in L1 for the next loop (in a large system they would
 // otherwise come from memory once per loop).
 constexpr std::size_t l1_block = 128;
+static_assert(l1_block == NeighborList::check_block && particle_chunk % l1_block == 0,
+              "the skin check's blocks are the integrator's");
 
 // Half a velocity Verlet kick. The factors are fix nve/sphere's dt/2/m and
 // dt/2/0.4/(r^2 m), computed with its arithmetic once per particle (the same values
@@ -66,15 +69,27 @@ void add_gravity(ParticleStore& p, const Vec3d& g, std::size_t begin, std::size_
   }
 }
 
-// The drift of [begin, end): x += dt v.
-void drift(ParticleStore& p, double dt, std::size_t begin, std::size_t end) {
+// The drift of [begin, end): x += dt v. Returns a bound on how far it moved any of
+// them: dt |v|max, with room for the rounding of dt v and of the sum (an ulp of the
+// largest coordinate); NaN if a velocity is NaN.
+double drift(ParticleStore& p, double dt, std::size_t begin, std::size_t end) {
   double* __restrict x = p.x.data();
   double* __restrict y = p.y.data();
   double* __restrict z = p.z.data();
   const double* __restrict vx = p.vx.data();
   const double* __restrict vy = p.vy.data();
   const double* __restrict vz = p.vz.data();
-  for (std::size_t n = begin; n < end; ++n) x[n] += dt * vx[n], y[n] += dt * vy[n], z[n] += dt * vz[n];
+  double v2max = 0, xmax = 0;
+  bool finite = true;
+  for (std::size_t n = begin; n < end; ++n) {
+    x[n] += dt * vx[n], y[n] += dt * vy[n], z[n] += dt * vz[n];
+    const double v2 = vx[n] * vx[n] + vy[n] * vy[n] + vz[n] * vz[n];
+    finite &= v2 <= std::numeric_limits<double>::max();
+    v2max = std::max(v2max, v2);
+    xmax = std::max(xmax, std::max(std::fabs(x[n]), std::max(std::fabs(y[n]), std::fabs(z[n]))));
+  }
+  if (!finite) return std::numeric_limits<double>::quiet_NaN();
+  return dt * std::sqrt(v2max) * (1 + 1e-12) + 0x1p-51 * xmax;
 }
 
 std::string vec_text(const Vec3d& v) {
@@ -245,8 +260,8 @@ bool Simulation::kick_and_drift(std::size_t begin, std::size_t end) {
 }
 
 bool Simulation::drift_and_check(std::size_t begin, std::size_t end) {
-  drift(store_, settings_.timestep, begin, end);
-  return neighbors_.moved_beyond_half_skin(store_, begin, end);
+  const double step = drift(store_, settings_.timestep, begin, end);
+  return neighbors_.moved_in_block(store_, begin, end, step);
 }
 
 void Simulation::translate_walls() {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "dilatant/engine/cell_grid.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
@@ -129,6 +130,48 @@ TEST(NeighborList, MatchesTheDefinitionWhenSparse) {
   // A tenth of the density: most cells hold 0 or 1 particle, runs are shorter than a batch.
   const Case c = random_case(150, 11);
   EXPECT_GT(expect_list_matches_definition(c, 2), 0u);
+}
+
+// The skin check with a bound (moved_in_block) gives the measured answer
+// (moved_beyond_half_skin) for every block at every step, while particles drift at
+// speeds from 1 mm/s to 1 m/s, some of them speeding up. A bound that ever fell below
+// a block's true displacement would show as a block reported unmoved that has moved.
+TEST(NeighborList, SkinCheckBoundAgreesWithMeasurement) {
+  Case c = random_case(1500, 13);
+  ParticleStore& p = c.store;
+  double rmax = 0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  CellGrid grid;
+  grid.bin(p, c.domain, 2 * rmax + c.skin);
+  Scheduler sched(1);
+  NeighborList nl;
+  nl.build(p, c.domain, grid, c.skin, sched);
+  Lcg rng{17};
+  std::vector<Vec3d> v(p.size());
+  for (std::size_t n = 0; n < p.size(); ++n) {
+    const double speed = std::pow(10.0, -3 + 3 * rng.next());
+    v[n] = {speed * (2 * rng.next() - 1), speed * (2 * rng.next() - 1), speed * (2 * rng.next() - 1)};
+  }
+  const double dt = 1e-6;
+  const std::size_t block = NeighborList::check_block;
+  int steps_with_a_move = 0;
+  for (int step = 0; step < 400; ++step) {
+    for (std::size_t begin = 0; begin < p.size(); begin += block) {
+      const std::size_t end = std::min(p.size(), begin + block);
+      double largest = 0;
+      for (std::size_t n = begin; n < end; ++n) {
+        if (n % 7 == 0) v[n] = 1.02 * v[n];  // speeding up
+        p.x[n] += dt * v[n].x, p.y[n] += dt * v[n].y, p.z[n] += dt * v[n].z;
+        largest = std::max(largest, std::sqrt(dot(v[n], v[n])));
+      }
+      // A valid bound on this step's displacement: dt |v|max plus rounding room.
+      const bool bounded = nl.moved_in_block(p, begin, end, dt * largest * (1 + 1e-12) + 1e-15);
+      const bool measured = nl.moved_beyond_half_skin(p, begin, end);
+      ASSERT_EQ(bounded, measured) << "step " << step << ", block from particle " << begin;
+      steps_with_a_move += measured;
+    }
+  }
+  EXPECT_GT(steps_with_a_move, 0) << "some blocks should move beyond half the skin";
 }
 
 }  // namespace

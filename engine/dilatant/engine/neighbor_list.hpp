@@ -32,6 +32,16 @@ class NeighborList {
   /// last build (or the list was never built for these particles).
   bool moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const;
 
+  /// Particles per block of moved_in_block's bound.
+  static constexpr std::size_t check_block = 128;
+  /// The same answer as moved_beyond_half_skin for the block [begin, end) (begin a
+  /// multiple of check_block, the blocks the same at every call), after a step that
+  /// moved no particle of it by more than `step`. It keeps a bound on the block's
+  /// displacement since the build (the last one it measured plus the steps since)
+  /// and measures again only when the bound reaches skin/2: early in a list's life
+  /// most blocks skip the pass over the build positions.
+  bool moved_in_block(const ParticleStore& p, std::size_t begin, std::size_t end, double step);
+
   std::size_t pair_count() const { return i.size(); }
   std::size_t builds() const { return builds_; }
 
@@ -56,6 +66,7 @@ class NeighborList {
   double skin_ = 0;
   std::size_t builds_ = 0;
   AlignedVector<double> x0_, y0_, z0_;
+  std::vector<double> block_bound_;  // per check_block: displacement bound since the build (m)
 };
 
 }  // namespace dilatant
