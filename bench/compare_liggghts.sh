@@ -70,6 +70,7 @@ machine_busy() { awk -v hz="$(getconf CLK_TCK)" '/^cpu / { printf "%.2f", ($2 + 
 own_cpu() { awk 'NR == 2 { gsub(/[ms]/, " "); print $1 * 60 + $2 + $3 * 60 + $4 }' "$1"; }
 times > "$WORK/times.0"; BUSY0=$(machine_busy) WALL0=$(date +%s.%N)
 median() { sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) exit 1; print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'; }
+best() { sort -g | tail -1 | grep . ; }
 
 # One run of a LAMMPS-family binary; prints its particle-steps/s, from the line
 # "Loop time of X on P procs for N steps with M atoms".
@@ -111,11 +112,13 @@ OTHERS=$(awk -v b0="$BUSY0" -v b1="$(machine_busy)" -v o0="$(own_cpu "$WORK/time
 log "other processes used about $OTHERS % of the machine's CPU time during the runs"
 LIG_RATE=$(median < "$WORK/liggghts.rates" || true)
 LMP_RATE=$(median < "$WORK/lammps.rates" || true)
+LIG_BEST=$(best < "$WORK/liggghts.rates" || true)
+LMP_BEST=$(best < "$WORK/lammps.rates" || true)
 LIG_BUILDS=$(awk '/^Neighbor list builds/ { print $NF }' "$WORK/liggghts.1.out" 2>/dev/null || true)
 [ "$HAVE_LIG" = yes ] && LIG_VERSION=$(sed -n 's/^LIGGGHTS (Version \(.*\), compiled.*/\1/p' "$WORK/liggghts.1.out" | head -1)
 [ "$HAVE_LMP" = yes ] && LMP_VERSION=$(sed -n 's/^LAMMPS (\(.*\))$/\1/p' "$WORK/lammps.1.out" | head -1)
 
-read -r DIL1 DIL2 SIMD CONTACTS REBUILD < <("$PYTHON" - "$WORK"/dilatant.*.json <<'EOF'
+read -r DIL1 DIL2 SIMD CONTACTS REBUILD DIL1_BEST DIL2_BEST < <("$PYTHON" - "$WORK"/dilatant.*.json <<'EOF'
 import json, statistics, sys
 runs = [json.load(open(p)) for p in sys.argv[1:]]
 def values(threads, key):  # run names look like BM_FullStep/7400/threads:1/iterations:10/real_time
@@ -125,13 +128,15 @@ med = lambda t, k: statistics.median(values(t, k))
 for t in (1, 2):
     print(f"compare_liggghts: dilatant {t} thread(s): " + " ".join("%.4g" % v for v in values(t, "particle_steps_per_second")),
           file=sys.stderr)
-print("%.6g %.6g %s %.3g %.3g" % (med(1, "particle_steps_per_second"), med(2, "particle_steps_per_second"),
-      runs[0]["context"].get("simd_arch", "?"), med(1, "contacts_per_particle"), 1000.0 / max(med(1, "rebuilds_per_1000_steps"), 1e-9)))
+print("%.6g %.6g %s %.3g %.3g %.6g %.6g" % (med(1, "particle_steps_per_second"), med(2, "particle_steps_per_second"),
+      runs[0]["context"].get("simd_arch", "?"), med(1, "contacts_per_particle"), 1000.0 / max(med(1, "rebuilds_per_1000_steps"), 1e-9),
+      max(values(1, "particle_steps_per_second")), max(values(2, "particle_steps_per_second"))))
 EOF
 )
 
 # ---- the table --------------------------------------------------------------
 ratio() { [ -n "$LIG_RATE" ] && awk -v a="$1" -v b="$LIG_RATE" 'BEGIN { printf "%.2f", a / b }' || echo "-"; }
+ratio_best() { [ -n "$LIG_BEST" ] && awk -v a="$1" -v b="$LIG_BEST" 'BEGIN { printf "%.2f", a / b }' || echo "-"; }
 mps() { awk -v a="$1" 'BEGIN { printf "%.2f M", a / 1e6 }'; }
 CPU=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 COMMIT=$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)
@@ -159,6 +164,18 @@ TABLE=$WORK/table.md
          "(issue 2 asks >= 1.8; and >= 5 for dilatant 1 thread / LIGGGHTS)."
     echo "Contacts per particle (dilatant, after the run): $CONTACTS; steps per neighbour rebuild: dilatant $REBUILD," \
          "LIGGGHTS $(awk -v s="$STEPS" -v b="${LIG_BUILDS:-0}" 'BEGIN { if (b > 0) printf "%.3g", s / b; else print "-" }')."
+    echo
+    echo "The fastest of the $REPEAT runs of each code, the runs least disturbed by other load on the machine"
+    echo "(the same statistic for every code):"
+    echo
+    echo "| code | threads | best particle-steps/s | ratio to LIGGGHTS's best |"
+    echo "|---|---:|---:|---:|"
+    [ -n "$LIG_BEST" ] && echo "| LIGGGHTS 3.8 | 1 | $(mps "$LIG_BEST") | 1.00 |"
+    [ -n "$LMP_BEST" ] && echo "| LAMMPS | 1 | $(mps "$LMP_BEST") | $(ratio_best "$LMP_BEST") |"
+    echo "| dilatant | 1 | $(mps "$DIL1_BEST") | $(ratio_best "$DIL1_BEST") |"
+    echo "| dilatant | 2 | $(mps "$DIL2_BEST") | $(ratio_best "$DIL2_BEST") |"
+    echo
+    echo "Best 2 threads / best 1 thread: $(awk -v a="$DIL2_BEST" -v b="$DIL1_BEST" 'BEGIN { printf "%.2f", a / b }')."
     echo
     if [ "$SIZES" = yes ]; then
         echo
