@@ -156,6 +156,7 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
   sv.shear_x = shear_x_.data(), sv.shear_y = shear_y_.data(), sv.shear_z = shear_z_.data();
   const bool zero_separated = s.contact.history == HistoryMode::zero_on_separation;
   const std::size_t tasks = nl.task_start.size() - 1;
+  std::vector<int64_t> too_deep(tasks, -1);
 
   with_contact_law(s.model, [&](auto law) {
     using Law = decltype(law);
@@ -207,10 +208,12 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
           }
         }
       };
-      if (s.use_simd)
-        touching_pair_forces<Law, true>(s.contact, pv, sv, t, count, add, s.timestep, update_history);
-      else
-        touching_pair_forces<Law, false>(s.contact, pv, sv, t, count, add, s.timestep, update_history);
+      const int64_t deep =
+          s.use_simd ? touching_pair_forces<Law, true>(s.contact, pv, sv, t, count, add, s.timestep, update_history,
+                                                       s.max_overlap_fraction)
+                     : touching_pair_forces<Law, false>(s.contact, pv, sv, t, count, add, s.timestep, update_history,
+                                                        s.max_overlap_fraction);
+      if (deep >= 0) too_deep[task] = t.slot[deep];
       };
       // Recording each contact's force for output costs three stores per contact.
       if (record_forces)
@@ -223,6 +226,12 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
       }
     });
   });
+  too_deep_ = -1;
+  for (int64_t k : too_deep)
+    if (k >= 0) {
+      too_deep_ = k;
+      break;
+    }
 }
 
 void PairContacts::save(BinaryWriter& w) const {

@@ -138,7 +138,8 @@ Simulation::Simulation(const Domain& domain, std::vector<Material> materials, co
   material_pairs_.resize(m * m);
   for (std::size_t a = 0; a < m; ++a)
     for (std::size_t b = 0; b < m; ++b) material_pairs_[a * m + b] = combine(materials_[a], materials_[b]);
-  pair_settings_ = {settings_.model, settings_.contact, settings_.use_simd, settings_.timestep};
+  pair_settings_ = {settings_.model, settings_.contact, settings_.use_simd, settings_.timestep,
+                    settings_.max_overlap_fraction};
   pairs_.set_materials(material_pairs_, static_cast<int>(m));
 }
 
@@ -190,9 +191,7 @@ void Simulation::setup() {
   update_index_of_id();
   wall_contacts_.resize(walls_.size(), store_.size());
   rebuild(true);
-  compute_forces(false, false);
-  // The rebuild's health check cannot see overlaps yet (no contact has been
-  // evaluated); check the initial state now that it has.
+  compute_forces(false, false);  // also reports overlaps beyond the sane fraction
   check_health("set-up");
   set_up_ = true;
 }
@@ -241,6 +240,7 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
   const bool record_forces = !(final_kick && then_integrate);
   pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, record_forces,
                  scheduler_);
+  check_overlaps();
   const Vec3d g = settings_.gravity;
   const int nmat = static_cast<int>(materials_.size());
   // Per particle, in this order: the pair forces of its own task (already in f and
@@ -365,22 +365,24 @@ void Simulation::check_health(const char* where) {
         fail(n, "left the bounded box along " + std::string(1, static_cast<char>('x' + a)) + " at " +
                     vec_text(p.position(n)));
   }
-  auto overlap_of = [&](std::size_t k) {
-    const auto a = static_cast<std::size_t>(neighbors_.i[k]);
-    const auto b = static_cast<std::size_t>(neighbors_.j[k]);
-    const Vec3d d = domain_.minimum_image(p.position(a), p.position(b));
-    return p.radius[a] + p.radius[b] - std::sqrt(dot(d, d));
-  };
-  auto too_deep = [&](std::size_t k) {
-    const auto a = static_cast<std::size_t>(neighbors_.i[k]);
-    const auto b = static_cast<std::size_t>(neighbors_.j[k]);
-    return pairs_.touching(k) && overlap_of(k) > settings_.max_overlap_fraction * std::min(p.radius[a], p.radius[b]);
-  };
-  const std::size_t k = first_bad(scheduler_, pairs_.size(), too_deep);
-  if (k < pairs_.size())
-    fail(static_cast<std::size_t>(neighbors_.i[k]),
-         "overlaps particle id " + std::to_string(p.id[static_cast<std::size_t>(neighbors_.j[k])]) + " by " +
-             std::to_string(overlap_of(k)) + " m");
+  // Overlaps beyond the sane fraction: the pair forces check every contact at every
+  // step (check_overlaps).
+}
+
+void Simulation::check_overlaps() {
+  const int64_t deep = pairs_.too_deep();
+  if (deep < 0) return;
+  const ParticleStore& p = store_;
+  const auto k = static_cast<std::size_t>(deep);
+  const auto a = static_cast<std::size_t>(neighbors_.i[k]);
+  const auto b = static_cast<std::size_t>(neighbors_.j[k]);
+  const Vec3d d = domain_.minimum_image(p.position(a), p.position(b));
+  std::ostringstream msg;
+  msg << "blow-up at step " << step_ << " (t = " << time_ << " s, pair forces): particle id " << p.id[a]
+      << " overlaps particle id " << p.id[b] << " by " << p.radius[a] + p.radius[b] - std::sqrt(dot(d, d))
+      << " m, more than " << settings_.max_overlap_fraction
+      << " of the smaller radius; check the timestep against the contact duration, and the initial overlaps";
+  throw SimulationError(msg.str());
 }
 
 std::vector<PairContactRecord> Simulation::pair_contact_records() const {

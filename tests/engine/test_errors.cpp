@@ -50,6 +50,32 @@ TEST(Errors, AbsurdInitialOverlap) {
   EXPECT_NE(msg.find("overlap"), std::string::npos) << msg;
 }
 
+TEST(Errors, AbsurdOverlapAmongManyContacts) {
+  // A 5 x 5 x 5 lattice of touching 0.8 mm spheres (2 um overlaps: sane), one of them
+  // pushed 0.32 mm into its +x neighbour: among ~300 contacts the pair loop runs whole
+  // SIMD batches, and the deep one must be found there too (and in the scalar path).
+  for (bool simd : {true, false}) {
+    SCOPED_TRACE(simd ? "SIMD" : "scalar");
+    dilatant::SimulationSettings s = dtest::table1_settings();
+    s.use_simd = simd;
+    Simulation sim(box(false), {dtest::table1()}, s);
+    const double r = 4e-4, spacing = 2 * r - 2e-6;
+    int64_t id = 0;
+    for (int ix = 0; ix < 5; ++ix)
+      for (int iy = 0; iy < 5; ++iy)
+        for (int iz = 0; iz < 5; ++iz, ++id) {
+          const double push = id == 62 ? 0.32e-3 : 0.0;  // the centre one
+          sim.add_particle({id, {0.003 + ix * spacing + push, 0.003 + iy * spacing, 0.003 + iz * spacing}, {0, 0, 0},
+                            {0, 0, 0}, r});
+        }
+    const std::string msg = error_of(sim, 1);
+    ASSERT_FALSE(msg.empty()) << "no error for an 80 % overlap";
+    EXPECT_TRUE(names_particle(msg, "62")) << msg;
+    EXPECT_TRUE(names_particle(msg, "87")) << msg;  // its +x neighbour: id + 25
+    EXPECT_NE(msg.find("overlap"), std::string::npos) << msg;
+  }
+}
+
 TEST(Errors, TimestepFarTooLarge) {
   // dt = 50 us, three times the 16 us contact duration: two spheres approaching at
   // 1 m/s jump deep into each other and are shot apart at absurd speeds. Periodic,

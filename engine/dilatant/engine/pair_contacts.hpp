@@ -34,6 +34,7 @@ struct PairForceSettings {
   ContactSettings contact;
   bool use_simd = true;
   double timestep = 1e-6;
+  double max_overlap_fraction = 0.5;  // of the smaller radius; compute() reports deeper ones
 };
 
 class PairContacts {
@@ -91,6 +92,10 @@ class PairContacts {
     force = f, torque = t;
   }
 
+  /// The first slot (in slot order) whose overlap exceeded max_overlap_fraction of the
+  /// smaller radius at the last compute, or -1.
+  int64_t too_deep() const { return too_deep_; }
+
   std::size_t size() const { return flag_.size(); }
   bool touching(std::size_t k) const { return flag_[k] != 0; }
   /// Force on i of a touching slot (N), as of the last compute with record_forces.
@@ -117,6 +122,7 @@ class PairContacts {
     double force[3], torque[3];
   };
   AlignedVector<JSide> j_side_;
+  int64_t too_deep_ = -1;
 };
 
 }  // namespace dilatant

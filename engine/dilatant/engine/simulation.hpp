@@ -105,6 +105,9 @@ class Simulation {
   /// The first half kick and drift of particles [begin, end); whether one of them has
   /// moved beyond half the skin.
   bool kick_and_drift(std::size_t begin, std::size_t end);
+  /// Throws SimulationError naming the pair if the last pair forces found an overlap
+  /// beyond max_overlap_fraction of the smaller radius.
+  void check_overlaps();
   /// The drift alone (after a kick done elsewhere), with the same check.
   bool drift_and_check(std::size_t begin, std::size_t end);
   /// Walls that translate move by velocity * dt (at the start of a step).

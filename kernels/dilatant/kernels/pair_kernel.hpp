@@ -182,6 +182,7 @@ template <class T>
 struct ContactBatch {
   ContactForces<T> forces;
   Vec3<T> shear;
+  unsigned too_deep;  // lanes overlapping by more than the allowed fraction of the smaller radius
 };
 
 /// Evaluates contacts [c, c + lanes of T): reads only, so that the compiler may
@@ -189,7 +190,7 @@ struct ContactBatch {
 template <class Law, class T>
 DILATANT_KERNEL ContactBatch<T> evaluate_contacts(const ContactSettings& s, const PairParticleView& p,
                                                   const PairStateView& st, const TouchingList& t, std::size_t c,
-                                                  double dt, bool update_history) {
+                                                  double dt, bool update_history, double max_overlap) {
   using L = simd::Lanes<T>;
   const int32_t* i = t.i + c;
   const int32_t* j = t.j + c;
@@ -215,6 +216,8 @@ DILATANT_KERNEL ContactBatch<T> evaluate_contacts(const ContactSettings& s, cons
   ContactBatch<T> out;
   out.shear = {L::gather(st.shear_x, slot), L::gather(st.shear_y, slot), L::gather(st.shear_z, slot)};
   out.forces = contact_response<Law, T>(s, cst, mu, kin, out.shear, dt, update_history);
+  const T smaller = simd::select(g.ri < g.rj, g.ri, g.rj);
+  out.too_deep = L::bits(kin.deltan > T(max_overlap) * smaller);
   return out;
 }
 
@@ -239,11 +242,17 @@ DILATANT_KERNEL void commit_contacts(const PairStateView& st, const TouchingList
 /// The contact law on touching contacts [0, count), a block at a time: pairs of full
 /// SIMD batches, then the block's remainder with the scalar reference (the two agree
 /// bit for bit; tests check it). sink(first, n, block) receives the forces of contacts
-/// [first, first + n), for the blocks in order.
+/// [first, first + n), for the blocks in order. Returns the first contact whose overlap
+/// exceeds max_overlap times the smaller radius (a blow-up), or -1: checked on every
+/// contact at every step, for the price of a compare per batch.
 template <class Law, bool UseSimd, class Sink>
-inline void touching_pair_forces(const ContactSettings& s, const PairParticleView& p, const PairStateView& st,
-                                 const TouchingList& t, std::size_t count, Sink& sink, double dt,
-                                 bool update_history) {
+inline int64_t touching_pair_forces(const ContactSettings& s, const PairParticleView& p, const PairStateView& st,
+                                    const TouchingList& t, std::size_t count, Sink& sink, double dt,
+                                    bool update_history, double max_overlap) {
+  int64_t first_too_deep = -1;
+  auto note = [&](std::size_t c, unsigned deep) {
+    if (deep && first_too_deep < 0) first_too_deep = static_cast<int64_t>(c) + __builtin_ctz(deep);
+  };
   ContactForceBlock block;
   for (std::size_t first = 0; first < count; first += ContactForceBlock::size) {
     const std::size_t end = std::min(count, first + ContactForceBlock::size);
@@ -252,20 +261,27 @@ inline void touching_pair_forces(const ContactSettings& s, const PairParticleVie
       using B = simd::Batch;
       constexpr std::size_t w = simd::width;
       for (; c + 2 * w <= end; c += 2 * w) {
-        const ContactBatch<B> a = evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history);
-        const ContactBatch<B> b = evaluate_contacts<Law, B>(s, p, st, t, c + w, dt, update_history);
+        const ContactBatch<B> a = evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history, max_overlap);
+        const ContactBatch<B> b = evaluate_contacts<Law, B>(s, p, st, t, c + w, dt, update_history, max_overlap);
         commit_contacts(st, t, c, a, block, c - first, update_history);
         commit_contacts(st, t, c + w, b, block, c + w - first, update_history);
+        note(c, a.too_deep);
+        note(c + w, b.too_deep);
       }
-      for (; c + w <= end; c += w)
-        commit_contacts(st, t, c, evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history), block, c - first,
-                        update_history);
+      for (; c + w <= end; c += w) {
+        const ContactBatch<B> a = evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history, max_overlap);
+        commit_contacts(st, t, c, a, block, c - first, update_history);
+        note(c, a.too_deep);
+      }
     }
-    for (; c < end; ++c)
-      commit_contacts(st, t, c, evaluate_contacts<Law, double>(s, p, st, t, c, dt, update_history), block,
-                      c - first, update_history);
+    for (; c < end; ++c) {
+      const ContactBatch<double> a = evaluate_contacts<Law, double>(s, p, st, t, c, dt, update_history, max_overlap);
+      commit_contacts(st, t, c, a, block, c - first, update_history);
+      note(c, a.too_deep);
+    }
     sink(first, end - first, block);
   }
+  return first_too_deep;
 }
 
 }  // namespace dilatant
