@@ -135,9 +135,16 @@ EOF
 )
 
 # ---- the table --------------------------------------------------------------
-ratio() { [ -n "$LIG_RATE" ] && awk -v a="$1" -v b="$LIG_RATE" 'BEGIN { printf "%.2f", a / b }' || echo "-"; }
-ratio_best() { [ -n "$LIG_BEST" ] && awk -v a="$1" -v b="$LIG_BEST" 'BEGIN { printf "%.2f", a / b }' || echo "-"; }
 mps() { awk -v a="$1" 'BEGIN { printf "%.2f M", a / 1e6 }'; }
+# The rows of one statistic: $1 LIGGGHTS, $2 LAMMPS, $3 dilatant 1 thread, $4 2 threads.
+rows() {
+    local lig=$1 lmp=$2
+    ratio() { [ -n "$lig" ] && awk -v a="$1" -v b="$lig" 'BEGIN { printf "%.2f", a / b }' || echo "-"; }
+    [ -n "$lig" ] && echo "| LIGGGHTS 3.8 | 1 | $(mps "$lig") | 1.00 |"
+    [ -n "$lmp" ] && echo "| LAMMPS gran/hooke/history (constant kn = kt = 2.0277e4 N/m) | 1 | $(mps "$lmp") | $(ratio "$lmp") |"
+    echo "| dilatant | 1 | $(mps "$3") | $(ratio "$3") |"
+    echo "| dilatant | 2 | $(mps "$4") | $(ratio "$4") |"
+}
 CPU=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 COMMIT=$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)
 git -C "$ROOT" diff --quiet HEAD -- engine kernels scenarios bench 2>/dev/null || COMMIT="$COMMIT (with uncommitted changes)"
@@ -155,10 +162,7 @@ TABLE=$WORK/table.md
     echo
     echo "| code | threads | particle-steps/s | ratio to LIGGGHTS |"
     echo "|---|---:|---:|---:|"
-    [ -n "$LIG_RATE" ] && echo "| LIGGGHTS 3.8 | 1 | $(mps "$LIG_RATE") | 1.00 |"
-    [ -n "$LMP_RATE" ] && echo "| LAMMPS gran/hooke/history (constant kn = kt = 2.0277e4 N/m) | 1 | $(mps "$LMP_RATE") | $(ratio "$LMP_RATE") |"
-    echo "| dilatant | 1 | $(mps "$DIL1") | $(ratio "$DIL1") |"
-    echo "| dilatant | 2 | $(mps "$DIL2") | $(ratio "$DIL2") |"
+    rows "$LIG_RATE" "$LMP_RATE" "$DIL1" "$DIL2"
     echo
     echo "dilatant 2 threads / 1 thread: $(awk -v a="$DIL2" -v b="$DIL1" 'BEGIN { printf "%.2f", a / b }')" \
          "(issue 2 asks >= 1.8; and >= 5 for dilatant 1 thread / LIGGGHTS)."
@@ -170,10 +174,7 @@ TABLE=$WORK/table.md
     echo
     echo "| code | threads | best particle-steps/s | ratio to LIGGGHTS's best |"
     echo "|---|---:|---:|---:|"
-    [ -n "$LIG_BEST" ] && echo "| LIGGGHTS 3.8 | 1 | $(mps "$LIG_BEST") | 1.00 |"
-    [ -n "$LMP_BEST" ] && echo "| LAMMPS | 1 | $(mps "$LMP_BEST") | $(ratio_best "$LMP_BEST") |"
-    echo "| dilatant | 1 | $(mps "$DIL1_BEST") | $(ratio_best "$DIL1_BEST") |"
-    echo "| dilatant | 2 | $(mps "$DIL2_BEST") | $(ratio_best "$DIL2_BEST") |"
+    rows "$LIG_BEST" "$LMP_BEST" "$DIL1_BEST" "$DIL2_BEST"
     echo
     echo "Best 2 threads / best 1 thread: $(awk -v a="$DIL2_BEST" -v b="$DIL1_BEST" 'BEGIN { printf "%.2f", a / b }')."
     echo
