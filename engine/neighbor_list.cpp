@@ -164,29 +164,27 @@ bool NeighborList::moved_in_block(const ParticleStore& p, std::size_t begin, std
     bound = grown;
     return false;
   }
-  const double limit = 0.25 * skin_ * skin_;
-  double largest = 0;
-  bool moved = false;
-  for (std::size_t a = begin; a < end; ++a) {
-    const double dx = p.x[a] - x0_[a], dy = p.y[a] - y0_[a], dz = p.z[a] - z0_[a];
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    moved |= !(d2 <= limit);  // NaN too, as moved_beyond_half_skin
-    largest = std::max(largest, d2);
-  }
-  bound = std::sqrt(largest) * (1 + 1e-12);
-  return moved;
+  const double d2 = largest_displacement_sq(p, begin, end);
+  bound = std::sqrt(d2) * (1 + 1e-12);  // NaN stays NaN: measured again next step
+  return !(d2 <= 0.25 * skin_ * skin_);
 }
 
 bool NeighborList::moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const {
   if (x0_.size() != p.size()) return true;
-  const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
-  bool moved = false;
+  // Written so that NaN also triggers a rebuild, where the health check reports it.
+  return !(largest_displacement_sq(p, begin, end) <= 0.25 * skin_ * skin_);  // (skin/2)^2
+}
+
+double NeighborList::largest_displacement_sq(const ParticleStore& p, std::size_t begin, std::size_t end) const {
+  double largest = 0;
+  bool nan = false;
   for (std::size_t a = begin; a < end; ++a) {
     const double dx = p.x[a] - x0_[a], dy = p.y[a] - y0_[a], dz = p.z[a] - z0_[a];
-    // Written so that NaN also triggers a rebuild, where the health check reports it.
-    moved |= !(dx * dx + dy * dy + dz * dz <= limit);
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    nan |= d2 != d2;
+    largest = std::max(largest, d2);
   }
-  return moved;
+  return nan ? std::numeric_limits<double>::quiet_NaN() : largest;
 }
 
 }  // namespace dilatant

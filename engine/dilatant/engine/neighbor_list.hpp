@@ -63,6 +63,9 @@ class NeighborList {
                                         // about equal slot counts; fixed by the list alone
 
  private:
+  /// The largest |x - x0|^2 of [begin, end) since the build; NaN if one is NaN.
+  double largest_displacement_sq(const ParticleStore& p, std::size_t begin, std::size_t end) const;
+
   double skin_ = 0;
   std::size_t builds_ = 0;
   AlignedVector<double> x0_, y0_, z0_;
