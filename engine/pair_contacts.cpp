@@ -188,32 +188,32 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
       // its forces passed through memory, was a call GCC would not inline well.
       using B = ContactForceBlock;
       auto evaluate = [&](auto record) {
-      auto add = [&](std::size_t first, std::size_t n, const B& b) {
-        for (std::size_t q = 0; q < n; ++q) {
-          const std::size_t c = first + q;
-          const auto k = static_cast<std::size_t>(t.slot[c]);
-          const double fx = b.f[B::fx][q], fy = b.f[B::fy][q], fz = b.f[B::fz][q];
-          if constexpr (decltype(record)::value) force_x_[k] = fx, force_y_[k] = fy, force_z_[k] = fz;
-          double* si = sum + 8 * (static_cast<std::size_t>(t.i[c]) - pa);
-          si[0] += fx, si[1] += fy, si[2] += fz;
-          si[3] += b.f[B::tix][q], si[4] += b.f[B::tiy][q], si[5] += b.f[B::tiz][q];
-          const auto j = static_cast<std::size_t>(t.j[c]);
-          if (j < pb) {
-            double* sj = sum + 8 * (j - pa);
-            sj[0] -= fx, sj[1] -= fy, sj[2] -= fz;
-            sj[3] += b.f[B::tjx][q], sj[4] += b.f[B::tjy][q], sj[5] += b.f[B::tjz][q];
-          } else {
-            j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {{-fx, -fy, -fz},
-                                                                       {b.f[B::tjx][q], b.f[B::tjy][q], b.f[B::tjz][q]}};
+        auto add = [&](std::size_t first, std::size_t n, const B& b) {
+          for (std::size_t q = 0; q < n; ++q) {
+            const std::size_t c = first + q;
+            const auto k = static_cast<std::size_t>(t.slot[c]);
+            const double fx = b.f[B::fx][q], fy = b.f[B::fy][q], fz = b.f[B::fz][q];
+            if constexpr (decltype(record)::value) force_x_[k] = fx, force_y_[k] = fy, force_z_[k] = fz;
+            double* si = sum + 8 * (static_cast<std::size_t>(t.i[c]) - pa);
+            si[0] += fx, si[1] += fy, si[2] += fz;
+            si[3] += b.f[B::tix][q], si[4] += b.f[B::tiy][q], si[5] += b.f[B::tiz][q];
+            const auto j = static_cast<std::size_t>(t.j[c]);
+            if (j < pb) {
+              double* sj = sum + 8 * (j - pa);
+              sj[0] -= fx, sj[1] -= fy, sj[2] -= fz;
+              sj[3] += b.f[B::tjx][q], sj[4] += b.f[B::tjy][q], sj[5] += b.f[B::tjz][q];
+            } else {
+              j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {
+                  {-fx, -fy, -fz}, {b.f[B::tjx][q], b.f[B::tjy][q], b.f[B::tjz][q]}};
+            }
           }
-        }
-      };
-      const int64_t deep =
-          s.use_simd ? touching_pair_forces<Law, true>(s.contact, pv, sv, t, count, add, s.timestep, update_history,
-                                                       s.max_overlap_fraction)
-                     : touching_pair_forces<Law, false>(s.contact, pv, sv, t, count, add, s.timestep, update_history,
-                                                        s.max_overlap_fraction);
-      if (deep >= 0) too_deep[task] = t.slot[deep];
+        };
+        const int64_t deep =
+            s.use_simd ? touching_pair_forces<Law, true>(s.contact, pv, sv, t, count, add, s.timestep, update_history,
+                                                         s.max_overlap_fraction)
+                       : touching_pair_forces<Law, false>(s.contact, pv, sv, t, count, add, s.timestep, update_history,
+                                                          s.max_overlap_fraction);
+        if (deep >= 0) too_deep[task] = t.slot[deep];
       };
       // Recording each contact's force for output costs three stores per contact.
       if (record_forces)
