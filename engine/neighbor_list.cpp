@@ -145,6 +145,8 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
     }
   });
 
+  mark_shared_blocks(s);
+
   x0_.resize(n), y0_.resize(n), z0_.resize(n);
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t a = begin; a < end; ++a) x0_[a] = p.x[a], y0_[a] = p.y[a], z0_[a] = p.z[a];
@@ -152,6 +154,48 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   block_bound_.assign((n + check_block - 1) / check_block, 0.0);
   skin_ = skin;
   ++builds_;
+}
+
+void NeighborList::mark_shared_blocks(Scheduler& s) {
+  const std::size_t n = column_remote_end.size();
+  const std::size_t blocks = (n + check_block - 1) / check_block;
+  const std::size_t tasks = task_start.size() - 1;
+  auto task_of = [&](std::size_t a) {
+    return static_cast<int32_t>(std::upper_bound(task_start.begin(), task_start.end(), a) - task_start.begin() - 1);
+  };
+  // Per block, the tasks that read it, ascending: the tasks of its particles, and
+  // the tasks of the i of each pair where one of them is a remote j.
+  std::vector<std::vector<int32_t>> readers(blocks);
+  s.for_chunks(blocks, 64, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t b = begin; b < end; ++b) {
+      const std::size_t first = b * check_block, last = std::min(n, first + check_block);
+      std::vector<int32_t>& r = readers[b];
+      r.clear();
+      for (auto t = static_cast<std::size_t>(task_of(first)); t < tasks && task_start[t] < last; ++t)
+        r.push_back(static_cast<int32_t>(t));  // more than one if it straddles tasks
+      for (std::size_t a = first; a < last; ++a)
+        for (int64_t m = column_start[a]; m < column_remote_end[a]; ++m)
+          r.push_back(task_of(static_cast<std::size_t>(i[static_cast<std::size_t>(column_slots[static_cast<std::size_t>(m)])])));
+      std::sort(r.begin(), r.end());
+      r.erase(std::unique(r.begin(), r.end()), r.end());
+    }
+  });
+  block_shared.assign(blocks, 0);
+  shared_blocks.clear();
+  shared_readers.clear();
+  task_shared_start.assign(tasks + 1, 0);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    if (readers[b].size() < 2) continue;
+    block_shared[b] = 1;
+    shared_blocks.push_back(b);
+    shared_readers.push_back(static_cast<int32_t>(readers[b].size()));
+    for (int32_t t : readers[b]) ++task_shared_start[static_cast<std::size_t>(t) + 1];
+  }
+  for (std::size_t t = 0; t < tasks; ++t) task_shared_start[t + 1] += task_shared_start[t];
+  task_shared.resize(task_shared_start[tasks]);
+  std::vector<std::size_t> fill(task_shared_start.begin(), task_shared_start.end() - 1);
+  for (std::size_t q = 0; q < shared_blocks.size(); ++q)
+    for (int32_t t : readers[shared_blocks[q]]) task_shared[fill[static_cast<std::size_t>(t)]++] = static_cast<int32_t>(q);
 }
 
 bool NeighborList::moved_in_block(const ParticleStore& p, std::size_t begin, std::size_t end, double step) {
@@ -201,6 +245,8 @@ void NeighborList::load(BinaryReader& r) {
   r.array(i), r.array(j), r.array(row_start), r.array(column_start), r.array(column_slots), r.array(column_of_slot), r.array(column_remote_end), r.array(task_start);
   r.array(x0_), r.array(y0_), r.array(z0_);
   r.value(skin_), r.value(builds_);
+  Scheduler serial(1);
+  mark_shared_blocks(serial);
   // Not stored: unknown until measured, so the first check of each block measures.
   block_bound_.assign((x0_.size() + check_block - 1) / check_block, std::numeric_limits<double>::infinity());
 }

@@ -147,7 +147,7 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
 
 void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box,
                            const PairForceSettings& s, bool update_history, bool record_forces,
-                           Scheduler& sched) {
+                           Scheduler& sched, const std::function<void(std::size_t task)>& task_done) {
   const PairParticleView pv = particle_view(p);
   PairStateView sv{};
   for (int c = 0; c < max_pair_constants; ++c) sv.constants[c] = constants_[c].data();
@@ -224,6 +224,7 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
         const double* sn = sum + 8 * (n - pa);
         p.fx[n] = sn[0], p.fy[n] = sn[1], p.fz[n] = sn[2], p.tx[n] = sn[3], p.ty[n] = sn[4], p.tz[n] = sn[5];
       }
+      if (task_done) task_done(task);
     });
   });
   too_deep_ = -1;

@@ -1,6 +1,7 @@
 #include "dilatant/engine/simulation.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -20,6 +21,7 @@ constexpr std::size_t particle_chunk = 1024;
 constexpr std::size_t l1_block = 128;
 static_assert(l1_block == NeighborList::check_block && particle_chunk % l1_block == 0,
               "the skin check's blocks are the integrator's");
+
 
 // Half a velocity Verlet kick. The factors are fix nve/sphere's dt/2/m and
 // dt/2/0.4/(r^2 m), computed with its arithmetic once per particle (the same values
@@ -234,18 +236,14 @@ bool Simulation::any_particle_block(const Block& block) {
 }
 
 bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_integrate) {
-  // The contact forces kept for output are those of a run's last step: within a run
-  // no one reads them.
-  const bool record_forces = !(final_kick && then_integrate);
-  pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, record_forces,
-                 scheduler_);
-  check_overlaps();
   const Vec3d g = settings_.gravity;
   const int nmat = static_cast<int>(materials_.size());
+  const bool integrate = final_kick && then_integrate;
   // Per particle, in this order: the pair forces of its own task (already in f and
-  // t), what it receives as j from earlier tasks, gravity, walls, the half kick. Each
-  // is its own loop over an L1 block, so that the plain ones vectorise.
-  auto finish = [&](std::size_t begin, std::size_t end) {
+  // t), what it receives as j from earlier tasks, gravity, walls, the half kick(s)
+  // and, within a run, the next step's drift. Each is its own loop over an L1 block,
+  // so that the plain ones vectorise. Whether the block moved beyond the skin check.
+  auto finish_block = [&](std::size_t begin, std::size_t end) {
     ParticleStore& p = store_;
     for (std::size_t n = begin; n < end; ++n) {
       if (!pairs_.receives_remote_as_j(neighbors_, n)) continue;
@@ -263,10 +261,6 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
         p.fx[n] = f.x, p.fy[n] = f.y, p.fz[n] = f.z;
         p.tx[n] = t.x, p.ty[n] = t.y, p.tz[n] = t.z;
       }
-  };
-  const bool integrate = final_kick && then_integrate;
-  const bool moved = any_particle_block([&](std::size_t begin, std::size_t end) {
-    finish(begin, end);
     if (!final_kick) return false;
     if (!integrate) {
       kick(store_, kick_v_.data(), kick_w_.data(), begin, end);
@@ -275,9 +269,40 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
     // This step's last half kick, then the next step's first half kick and drift.
     kick<true>(store_, kick_v_.data(), kick_w_.data(), begin, end);
     return drift_and_check(begin, end);
-  });
+  };
+  auto block = [&](std::size_t b) {
+    return finish_block(b * l1_block, std::min(store_.size(), (b + 1) * l1_block));
+  };
+
+  // A block is finished by the last of the force tasks that read it, as soon as that
+  // task's sums are stored: no task waits for another, no second pass over the
+  // particles follows, and most blocks are finished by the core that just summed
+  // them. Each particle gets the same arithmetic whichever thread does it.
+  const NeighborList& nl = neighbors_;
+  const std::size_t tasks = nl.task_start.size() - 1;
+  std::vector<std::atomic<int32_t>> readers_left(nl.shared_blocks.size());
+  for (std::size_t q = 0; q < readers_left.size(); ++q) readers_left[q].store(nl.shared_readers[q], std::memory_order_relaxed);
+  std::vector<char> moved_in_task(tasks, 0);
+  auto task_done = [&](std::size_t task) {
+    bool moved = false;
+    const auto [first, end] = nl.task_blocks(task);
+    for (std::size_t b = first; b < end; ++b)
+      if (!nl.block_shared[b]) moved |= block(b);
+    // acq_rel: the task finishing a shared block sees what every other reader wrote.
+    for (std::size_t m = nl.task_shared_start[task]; m < nl.task_shared_start[task + 1]; ++m) {
+      const auto q = static_cast<std::size_t>(nl.task_shared[m]);
+      if (readers_left[q].fetch_sub(1, std::memory_order_acq_rel) == 1) moved |= block(nl.shared_blocks[q]);
+    }
+    moved_in_task[task] = moved;
+  };
+  // The contact forces kept for output are those of a run's last step: within a run
+  // no one reads them.
+  const bool record_forces = !integrate;
+  pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, record_forces,
+                 scheduler_, task_done);
+  check_overlaps();
   if (integrate) translate_walls();
-  return moved;
+  return std::any_of(moved_in_task.begin(), moved_in_task.end(), [](char c) { return c != 0; });
 }
 
 bool Simulation::kick_and_drift(std::size_t begin, std::size_t end) {
@@ -371,6 +396,8 @@ void Simulation::check_health(const char* where) {
 void Simulation::check_overlaps() {
   const int64_t deep = pairs_.too_deep();
   if (deep < 0) return;
+  // Reported from the positions after this step's drift (the force tasks drift the
+  // blocks they finish): one step's motion off the overlap the pair loop found.
   const ParticleStore& p = store_;
   const auto k = static_cast<std::size_t>(deep);
   const auto a = static_cast<std::size_t>(neighbors_.i[k]);

@@ -175,3 +175,83 @@ TEST(NeighborList, SkinCheckBoundAgreesWithMeasurement) {
 }
 
 }  // namespace
+
+// The blocks each force task reads, against a brute-force count over the slots: a
+// task reads the blocks of its own particles and of both particles of each of its
+// pairs. The integrator finishes a block when the last of its readers is done, so a
+// reader left out would let a block move while a task still reads it.
+// Returns the number of shared blocks.
+std::size_t expect_shared_blocks_match_readers(const Case& c) {
+  const ParticleStore& p = c.store;
+  double rmax = 0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  CellGrid grid;
+  grid.bin(p, c.domain, 2 * rmax + c.skin);
+  Scheduler sched(2);
+  NeighborList nl;
+  nl.build(p, c.domain, grid, c.skin, sched);
+
+  const std::size_t block = NeighborList::check_block;
+  const std::size_t blocks = (p.size() + block - 1) / block, tasks = nl.task_start.size() - 1;
+  auto task_of = [&](std::size_t a) {
+    std::size_t t = 0;
+    while (nl.task_start[t + 1] <= a) ++t;  // skips empty tasks
+    return t;
+  };
+  std::vector<std::set<std::size_t>> readers(blocks);
+  for (std::size_t a = 0; a < p.size(); ++a) readers[a / block].insert(task_of(a));
+  for (std::size_t k = 0; k < nl.pair_count(); ++k) {
+    const std::size_t t = task_of(static_cast<std::size_t>(nl.i[k]));
+    readers[static_cast<std::size_t>(nl.i[k]) / block].insert(t);
+    readers[static_cast<std::size_t>(nl.j[k]) / block].insert(t);
+  }
+
+  std::vector<std::size_t> shared;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    EXPECT_EQ(nl.block_shared[b] != 0, readers[b].size() > 1) << "block " << b;
+    if (readers[b].size() > 1) shared.push_back(b);
+  }
+  EXPECT_EQ(nl.shared_blocks, shared);
+  for (std::size_t q = 0; q < std::min(shared.size(), nl.shared_readers.size()); ++q)
+    EXPECT_EQ(static_cast<std::size_t>(nl.shared_readers[q]), readers[shared[q]].size()) << "shared block " << shared[q];
+  std::vector<int> unshared_owners(blocks, 0);
+  for (std::size_t t = 0; t < tasks; ++t) {
+    std::set<std::size_t> listed, expected;
+    for (std::size_t m = nl.task_shared_start[t]; m < nl.task_shared_start[t + 1]; ++m)
+      listed.insert(nl.shared_blocks[static_cast<std::size_t>(nl.task_shared[m])]);
+    for (std::size_t b : shared)
+      if (readers[b].count(t)) expected.insert(b);
+    EXPECT_EQ(listed, expected) << "task " << t;
+    // The unshared blocks of task t: read by t alone.
+    const auto [first, end] = nl.task_blocks(t);
+    for (std::size_t b = first; b < end; ++b)
+      if (!nl.block_shared[b]) {
+        EXPECT_EQ(readers[b], std::set<std::size_t>{t}) << "block " << b;
+        ++unshared_owners[b];
+      }
+  }
+  for (std::size_t b = 0; b < blocks; ++b)
+    EXPECT_EQ(unshared_owners[b], readers[b].size() > 1 ? 0 : 1) << "block " << b << " finished once";
+  return shared.size();
+}
+
+TEST(NeighborList, SharedBlocksListEveryReadingTask) {
+  // In random index order nearly every block is read by several tasks.
+  expect_shared_blocks_match_readers(random_case(1500, 19));
+  // Tasks smaller than a block: blocks straddle several of them.
+  expect_shared_blocks_match_readers(random_case(150, 23));
+  // Sorted by cell, as the engine keeps the store: most blocks are read by one task.
+  Case sorted = random_case(6000, 29);
+  double rmax = 0;
+  for (double r : sorted.store.radius) rmax = std::max(rmax, r);
+  sorted.domain.hi.z *= 4;  // 4 times the height at the same density
+  Lcg rng{31};
+  for (double& z : sorted.store.z) z = rng.next() * sorted.domain.hi.z;
+  CellGrid grid;
+  grid.bin(sorted.store, sorted.domain, 2 * rmax + sorted.skin);
+  sorted.store.permute(std::vector<std::size_t>(grid.cell_order().begin(), grid.cell_order().end()));
+  const std::size_t shared = expect_shared_blocks_match_readers(sorted);
+  const std::size_t blocks = (sorted.store.size() + NeighborList::check_block - 1) / NeighborList::check_block;
+  EXPECT_GT(shared, 0u);
+  EXPECT_LT(shared, blocks) << "some blocks of a sorted store should be read by one task alone";
+}

@@ -5,6 +5,7 @@
 // particles are left out: they never exert forces that matter.
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "dilatant/engine/aligned_vector.hpp"
@@ -62,9 +63,32 @@ class NeighborList {
   std::vector<std::size_t> task_start;  // particle ranges [task_start[t], task_start[t+1]) of
                                         // about equal slot counts; fixed by the list alone
 
+  /// Blocks of check_block particles: block b holds [b * check_block, (b + 1) * check_block).
+  /// A block is shared when more than one force task reads its particles: one of
+  /// them is j of a pair of an earlier task, or the block straddles two tasks. Only
+  /// its own task reads an unshared block, so once that task's forces are summed the
+  /// block can be integrated while other tasks still run; a shared block, once all
+  /// the tasks that read it are done.
+  std::vector<uint8_t> block_shared;
+  std::vector<std::size_t> shared_blocks;  // their indices, ascending
+  std::vector<int32_t> shared_readers;     // per shared block: how many tasks read it
+  /// The shared blocks task t reads (positions in shared_blocks):
+  /// task_shared[task_shared_start[t] ...task_shared_start[t + 1]).
+  std::vector<std::size_t> task_shared_start;
+  std::vector<int32_t> task_shared;
+  /// The whole blocks within task t: [first, second).
+  std::pair<std::size_t, std::size_t> task_blocks(std::size_t t) const {
+    const std::size_t n = column_remote_end.size();
+    const std::size_t end = task_start[t + 1];
+    return {(task_start[t] + check_block - 1) / check_block,
+            end == n ? (n + check_block - 1) / check_block : end / check_block};
+  }
+
  private:
   /// The largest |x - x0|^2 of [begin, end) since the build; NaN if one is NaN.
   double largest_displacement_sq(const ParticleStore& p, std::size_t begin, std::size_t end) const;
+
+  void mark_shared_blocks(Scheduler& s);
 
   double skin_ = 0;
   std::size_t builds_ = 0;

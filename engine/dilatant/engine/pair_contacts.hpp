@@ -5,6 +5,7 @@
 // order. That order depends on the list alone, so forces are the same bytes for
 // any thread count.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "dilatant/engine/aligned_vector.hpp"
@@ -67,8 +68,10 @@ class PairContacts {
   /// own task are summed into p.f and p.t (overwritten first), in slot order; what a
   /// particle receives from pairs of earlier tasks waits for add_remote_as_j. With
   /// record_forces, each touching slot's force is kept for force(k) (output).
+  /// task_done(t), if given, runs on task t's thread once its sums are stored.
   void compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box, const PairForceSettings& s,
-               bool update_history, bool record_forces, Scheduler& sched);
+               bool update_history, bool record_forces, Scheduler& sched,
+               const std::function<void(std::size_t task)>& task_done = {});
 
   /// Checkpointing: all per-slot state, exactly.
   void save(BinaryWriter& w) const;
