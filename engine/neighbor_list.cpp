@@ -11,6 +11,8 @@ namespace dilatant {
 
 void NeighborList::build(const ParticleStore& p, const Domain& domain, const CellGrid& grid, double skin,
                          Scheduler& s) {
+  previous_j.swap(j);
+  previous_row_start.swap(row_start);
   const std::size_t n = p.size();
   const std::size_t chunks = (n + chunk - 1) / chunk;
   std::vector<std::vector<int32_t>> chunk_j(chunks);

@@ -88,31 +88,55 @@ void PairContacts::set_law_constants(std::size_t k, const NeighborList& nl, cons
   });
 }
 
+int PairContacts::size_state(std::size_t n, const PairForceSettings& s) {
+  // Sized without copying or zeroing (the caller sets every slot).
+  for (auto* v : {&shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) size_for_slots(*v, n);
+  // One material: one friction for every pair, and no per-slot array to fill and read.
+  size_for_slots(friction_, material_count_ > 1 ? n : 0);
+  size_for_slots(j_side_, n);
+  size_for_slots(flag_, n);
+  const int constant_count = with_contact_law(s.model, [](auto law) { return decltype(law)::constant_count; });
+  for (int c = 0; c < max_pair_constants; ++c) size_for_slots(constants_[c], c < constant_count ? n : 0);
+  return constant_count;
+}
+
+void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
+                                      const PairForceSettings& s, Scheduler& sched) {
+  for (int c = 0; c < max_pair_constants; ++c) old_constants_[c].swap(constants_[c]);
+  old_shear_x_.swap(shear_x_), old_shear_y_.swap(shear_y_), old_shear_z_.swap(shear_z_);
+  old_flag_.swap(flag_);
+  const int constant_count = size_state(nl.pair_count(), s);
+  const PairParticleView pv = particle_view(p);
+  const bool keep_separated = s.contact.history == HistoryMode::keep_until_rebuild;
+  const std::size_t particles = nl.row_start.size() - 1;
+  sched.for_chunks(particles, NeighborList::chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t a = begin; a < end; ++a) {
+      auto old = static_cast<std::size_t>(nl.previous_row_start[a]);
+      const auto old_end = static_cast<std::size_t>(nl.previous_row_start[a + 1]);
+      for (auto k = static_cast<std::size_t>(nl.row_start[a]); k < static_cast<std::size_t>(nl.row_start[a + 1]); ++k) {
+        clear_slot(k, nl, p, constant_count);
+        while (old < old_end && nl.previous_j[old] < nl.j[k]) ++old;
+        if (old == old_end || nl.previous_j[old] != nl.j[k]) continue;  // a new pair
+        // What touching_histories would carry, restored as adopt restores it.
+        const bool carried =
+            old_flag_[old] != 0 ||
+            (keep_separated && (old_shear_x_[old] != 0 || old_shear_y_[old] != 0 || old_shear_z_[old] != 0));
+        if (!carried || (keep_separated && !detail::overlaps(pv, box, nl.i.data(), nl.j.data(), k))) continue;
+        shear_x_[k] = old_shear_x_[old], shear_y_[k] = old_shear_y_[old], shear_z_[k] = old_shear_z_[old];
+        for (int q = 0; q < constant_count; ++q) constants_[q][k] = old_constants_[q][old];
+        flag_[k] = 1;
+      }
+    }
+  });
+}
+
 void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
                          const PairForceSettings& s, const CarriedHistories& carried,
                          const std::vector<int64_t>& index_of_id, Scheduler& sched) {
   const std::size_t n = nl.pair_count();
-  // Sized without copying or zeroing (every slot is set in the parallel loop below).
-  for (auto* v : {&shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) size_for_slots(*v, n);
-  // One material: one friction for every pair, and no per-slot array to fill and read.
-  const bool per_slot_friction = material_count_ > 1;
-  size_for_slots(friction_, per_slot_friction ? n : 0);
-  size_for_slots(j_side_, n);
-  size_for_slots(flag_, n);
-
-  const int constant_count = with_contact_law(s.model, [](auto law) { return decltype(law)::constant_count; });
-  for (int c = 0; c < max_pair_constants; ++c) size_for_slots(constants_[c], c < constant_count ? n : 0);
+  const int constant_count = size_state(n, s);
   sched.for_chunks(n, slot_chunk, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      shear_x_[k] = shear_y_[k] = shear_z_[k] = force_x_[k] = force_y_[k] = force_z_[k] = 0;
-      j_side_[k] = JSide{};
-      flag_[k] = 0;
-      for (int q = 0; q < constant_count; ++q) constants_[q][k] = 0;  // set on first touch
-      const auto a = static_cast<std::size_t>(nl.i[k]);
-      const auto b = static_cast<std::size_t>(nl.j[k]);
-      if (per_slot_friction)
-        friction_[k] = materials_[static_cast<std::size_t>(p.material[a] * material_count_ + p.material[b])].friction;
-    }
+    for (std::size_t k = begin; k < end; ++k) clear_slot(k, nl, p, constant_count);
   });
 
   // Restore histories and touch flags. Each carried pair lands in its own slot.

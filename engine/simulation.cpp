@@ -198,8 +198,13 @@ void Simulation::setup() {
 }
 
 void Simulation::rebuild(bool reorder) {
+  // Pair state is carried by merging each particle's old and new rows when no
+  // particle changes its index, and by particle id across a reorder.
+  const bool same_indices = !reorder && neighbors_.row_start.size() == store_.size() + 1 &&
+                            pairs_.size() == neighbors_.pair_count();
   const CarriedHistories carried =
-      pairs_.touching_histories(neighbors_, store_, pair_settings_.contact.history, scheduler_);
+      same_indices ? CarriedHistories{}
+                   : pairs_.touching_histories(neighbors_, store_, pair_settings_.contact.history, scheduler_);
   scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {
       store_.x[n] = domain_.wrap(0, store_.x[n]);
@@ -220,7 +225,10 @@ void Simulation::rebuild(bool reorder) {
     grid_.bin(store_, domain_, cell);
   }
   neighbors_.build(store_, domain_, grid_, settings_.skin, scheduler_);
-  pairs_.adopt(neighbors_, store_, domain_.minimum_image(), pair_settings_, carried, index_of_id_, scheduler_);
+  if (same_indices)
+    pairs_.adopt_same_indices(neighbors_, store_, domain_.minimum_image(), pair_settings_, scheduler_);
+  else
+    pairs_.adopt(neighbors_, store_, domain_.minimum_image(), pair_settings_, carried, index_of_id_, scheduler_);
 }
 
 template <class Block>

@@ -55,6 +55,10 @@ class NeighborList {
 
   AlignedVector<int32_t> i, j;       // slot k pairs particles i[k] < j[k]
   std::vector<int64_t> row_start;    // slots of particle n as i: [row_start[n], row_start[n+1])
+  // The rows as they were before the last build (empty before the second): where the
+  // particles kept their indices, a pair's old slot is found by merging rows.
+  AlignedVector<int32_t> previous_j;
+  std::vector<int64_t> previous_row_start;
   std::vector<int64_t> column_start; // slots of particle n as j: column_slots[column_start[n] ...]
   std::vector<int32_t> column_slots;
   std::vector<int32_t> column_of_slot;  // where slot k stands in column_slots

@@ -58,6 +58,13 @@ class PairContacts {
              const CarriedHistories& carried, const std::vector<int64_t>& index_of_id,
              Scheduler& sched);
 
+  /// The same state as touching_histories before the build and adopt after it, for a
+  /// rebuild after which every particle kept its index (no reorder): each particle's
+  /// old row (nl.previous_j) and new row are both sorted by j, so one merge per row
+  /// finds every pair's old slot, with no records, ids or searches.
+  void adopt_same_indices(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
+                          const PairForceSettings& s, Scheduler& sched);
+
   /// The combined materials, material_count^2 of them (a, b at a * count + b).
   void set_materials(const std::vector<MaterialPair>& materials, int material_count) {
     materials_ = materials;
@@ -106,6 +113,20 @@ class PairContacts {
   Vec3d shear(std::size_t k) const { return {shear_x_[k], shear_y_[k], shear_z_[k]}; }
 
  private:
+  /// Sizes the per-slot state for n slots, contents left to the caller; returns the
+  /// law's constant count.
+  int size_state(std::size_t n, const PairForceSettings& s);
+  /// Slot k as a pair that has not touched since the build.
+  void clear_slot(std::size_t k, const NeighborList& nl, const ParticleStore& p, int constant_count) {
+    shear_x_[k] = shear_y_[k] = shear_z_[k] = force_x_[k] = force_y_[k] = force_z_[k] = 0;
+    j_side_[k] = JSide{};  // by column position: every one is cleared once
+    flag_[k] = 0;
+    for (int q = 0; q < constant_count; ++q) constants_[q][k] = 0;  // set on first touch
+    if (material_count_ > 1) {
+      const auto a = static_cast<std::size_t>(nl.i[k]), b = static_cast<std::size_t>(nl.j[k]);
+      friction_[k] = materials_[static_cast<std::size_t>(p.material[a] * material_count_ + p.material[b])].friction;
+    }
+  }
   /// The law constants of slot k, from its particles and materials (PHYSICS.md).
   void set_law_constants(std::size_t k, const NeighborList& nl, const ParticleStore& p, const PairForceSettings& s);
 
@@ -125,6 +146,10 @@ class PairContacts {
     double force[3], torque[3];
   };
   AlignedVector<JSide> j_side_;
+  // The state of the previous list's slots while adopt_same_indices merges it in.
+  AlignedVector<double> old_constants_[max_pair_constants];
+  AlignedVector<double> old_shear_x_, old_shear_y_, old_shear_z_;
+  AlignedVector<uint8_t> old_flag_;
   int64_t too_deep_ = -1;
 };
 

@@ -1,0 +1,132 @@
+// Pair state across a rebuild, carried both ways: by particle id (touching_histories
+// before the build, adopt after it: what a reorder needs) and by merging each
+// particle's old and new rows (adopt_same_indices: a rebuild where every particle kept
+// its index). The two must give the same bytes in every per-slot array, shear
+// histories, law constants and touch flags included, in both history modes.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "dilatant/engine/binary_stream.hpp"
+#include "dilatant/engine/cell_grid.hpp"
+#include "dilatant/engine/neighbor_list.hpp"
+#include "dilatant/engine/pair_contacts.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/scheduler.hpp"
+
+namespace {
+
+using namespace dilatant;
+
+struct Lcg {
+  uint64_t s;
+  double next() {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(s >> 11) * 0x1.0p-53;
+  }
+};
+
+std::string saved_bytes(const PairContacts& pc, const std::string& name) {
+  const std::string path = testing::TempDir() + "/" + name;
+  {
+    BinaryWriter w(path);
+    pc.save(w);
+    w.finish();
+  }
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return bytes;
+}
+
+void expect_both_carries_agree(HistoryMode mode) {
+  // A dense random gas of the study's size spread, periodic in x and y, moving at
+  // random velocities up to 0.2 m/s, so that histories build up and pairs part and
+  // meet between the two lists.
+  const double d = 0.8e-3, skin = 0.125 * d, dt = 1e-6;
+  Domain domain;
+  domain.lo = {0, 0, 0};
+  domain.hi = {8 * d, 8 * d, 8 * d};
+  domain.periodic = {true, true, false};
+  ParticleStore p;
+  Lcg rng{41};
+  for (int64_t k = 0; k < 700; ++k) {
+    ParticleInit q;
+    q.id = k;
+    q.position = {rng.next() * domain.hi.x, rng.next() * domain.hi.y, rng.next() * domain.hi.z};
+    q.velocity = {0.4 * rng.next() - 0.2, 0.4 * rng.next() - 0.2, 0.4 * rng.next() - 0.2};
+    q.radius = 0.5 * d * (0.8 + 0.4 * rng.next());
+    p.add(q, 2500.0);
+  }
+  std::vector<int64_t> index_of_id(p.size());
+  for (std::size_t n = 0; n < p.size(); ++n) index_of_id[n] = static_cast<int64_t>(n);
+
+  Material m;
+  PairForceSettings s;
+  s.contact.history = mode;
+  s.timestep = dt;
+  Scheduler sched(2);
+  const MinimumImage box = domain.minimum_image();
+  auto build = [&](NeighborList& nl) {
+    CellGrid grid;
+    grid.bin(p, domain, 1.2 * d + skin);
+    nl.build(p, domain, grid, skin, sched);
+  };
+  auto drift = [&](int steps) {
+    for (int step = 0; step < steps; ++step) {
+      for (std::size_t n = 0; n < p.size(); ++n) p.x[n] += dt * p.vx[n], p.y[n] += dt * p.vy[n], p.z[n] += dt * p.vz[n];
+    }
+  };
+
+  NeighborList nl;
+  PairContacts pc;
+  pc.set_materials({combine(m, m)}, 1);
+  build(nl);
+  pc.adopt(nl, p, box, s, {}, index_of_id, sched);
+  for (int step = 0; step < 60; ++step) {  // 60 um at 1 m/s: many pairs part and meet
+    drift(1);
+    pc.compute(nl, p, box, s, true, true, sched);
+  }
+  // As in a step, the particles drift between the last force evaluation and the
+  // rebuild: some pairs touch now that did not then, and the other way round. Here
+  // backwards for 20 steps: straight paths only part, so pairs that parted come back.
+  for (std::size_t n = 0; n < p.size(); ++n) p.vx[n] = -p.vx[n], p.vy[n] = -p.vy[n], p.vz[n] = -p.vz[n];
+  drift(20);
+  const CarriedHistories carried = pc.touching_histories(nl, p, mode, sched);
+  build(nl);  // the same indices: the old rows are nl.previous_j
+
+  PairContacts by_id = pc, by_merge = pc;
+  by_id.adopt(nl, p, box, s, carried, index_of_id, sched);
+  by_merge.adopt_same_indices(nl, p, box, s, sched);
+  std::size_t restored = 0, with_shear = 0, restored_separated = 0;
+  for (std::size_t a = 0; a + 1 < nl.row_start.size(); ++a)
+    for (auto k = static_cast<std::size_t>(nl.row_start[a]); k < static_cast<std::size_t>(nl.row_start[a + 1]); ++k) {
+      if (!by_id.touching(k)) continue;
+      ++restored;
+      with_shear += by_id.shear(k).x != 0;
+      for (auto old = static_cast<std::size_t>(nl.previous_row_start[a]);
+           old < static_cast<std::size_t>(nl.previous_row_start[a + 1]); ++old)
+        if (nl.previous_j[old] == nl.j[k]) restored_separated += !pc.touching(old);
+    }
+  EXPECT_GT(restored, 100u) << "the case should carry many touching pairs";
+  EXPECT_GT(with_shear, 100u);
+  EXPECT_LT(restored, nl.pair_count()) << "and have pairs that do not touch";
+  if (mode == HistoryMode::keep_until_rebuild) {
+    EXPECT_GT(restored_separated, 0u) << "a separated pair's frozen shear, restored as it touches again";
+  }
+  EXPECT_EQ(saved_bytes(by_id, "by_id.bin"), saved_bytes(by_merge, "by_merge.bin"));
+}
+
+TEST(CarryHistories, MergingRowsMatchesCarryingByIdZeroOnSeparation) {
+  expect_both_carries_agree(HistoryMode::zero_on_separation);
+}
+
+TEST(CarryHistories, MergingRowsMatchesCarryingByIdKeepUntilRebuild) {
+  expect_both_carries_agree(HistoryMode::keep_until_rebuild);
+}
+
+}  // namespace
