@@ -15,8 +15,11 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   previous_row_start.swap(row_start);
   const std::size_t n = p.size();
   const std::size_t chunks = (n + chunk - 1) / chunk;
-  std::vector<std::vector<int32_t>> chunk_j(chunks);
-  std::vector<int64_t> count(n + 1, 0);
+  std::vector<std::vector<int32_t>>& chunk_j = scratch_.rows;
+  chunk_j.resize(chunks);
+  std::vector<int64_t>& count = scratch_.count;
+  count.resize(n + 1);  // every entry but the first is set below
+  count[0] = 0;
   const MinimumImage box = domain.minimum_image();
 
   // The particles in cell order, so that a cell's candidates are read contiguously,
@@ -26,9 +29,14 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   using simd::Batch;
   constexpr std::size_t width = simd::width;
   const std::vector<int64_t>& order = grid.cell_order();
-  AlignedVector<double> bx(n + width), by(n + width), bz(n + width), br(n + width), bkey(n + width),
-      bfree(n + width);
-  AlignedVector<int32_t> bindex(n + 8);
+  Scratch& w = scratch_;
+  for (auto* v : {&w.x, &w.y, &w.z, &w.r, &w.key, &w.free}) {
+    v->resize(n + width);
+    std::fill(v->begin() + static_cast<std::ptrdiff_t>(n), v->end(), 0.0);  // the padding is read
+  }
+  w.index.resize(n + 8);
+  AlignedVector<double>&bx = w.x, &by = w.y, &bz = w.z, &br = w.r, &bkey = w.key, &bfree = w.free;
+  AlignedVector<int32_t>& bindex = w.index;
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t m = begin; m < end; ++m) {
       const auto b = static_cast<std::size_t>(order[m]);
@@ -47,6 +55,7 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   for (std::size_t c = 0; c < grid.cell_count(); ++c) fullest = std::max(fullest, grid.particles_in(c));
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
     std::vector<int32_t>& out = chunk_j[begin / chunk];
+    out.clear();
     std::vector<int32_t> row_buffer(27 * fullest + 8);  // compress_store8 writes 8
     for (std::size_t a = begin; a < end; ++a) {
       const std::size_t cell = grid.cell_of_particle(a);

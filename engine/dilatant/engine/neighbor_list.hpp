@@ -94,6 +94,15 @@ class NeighborList {
 
   void mark_shared_blocks(Scheduler& s);
 
+  // The build's working arrays, kept so that a rebuild neither allocates nor zeroes
+  // them: the particles in cell order, the row lengths, each chunk's rows.
+  struct Scratch {
+    AlignedVector<double> x, y, z, r, key, free;
+    AlignedVector<int32_t> index;
+    std::vector<int64_t> count;
+    std::vector<std::vector<int32_t>> rows;
+  } scratch_;
+
   double skin_ = 0;
   std::size_t builds_ = 0;
   AlignedVector<double> x0_, y0_, z0_;
