@@ -49,9 +49,13 @@ class NeighborList {
   /// Pair slots per force task, at most about; tasks are whole rows (see task_start).
   /// Large enough that most pairs have both particles in one task (see
   /// column_remote_end). The task count is rounded up to a multiple of
-  /// task_multiple, so that 2 or 4 threads get equal shares of a small system.
+  /// task_multiple, so that 2 or 4 threads get equal shares of a small system, and
+  /// so that when one core runs slower (a busy SMT sibling, a lower clock) the other
+  /// can take over whole tasks: with 4 tasks it could take at most one of the slow
+  /// thread's two (measured: 8 tasks 1.14x on 2 threads with one thread 1.67x
+  /// slower, 0.98x with both at full speed).
   static constexpr std::size_t task_slots = 8192;
-  static constexpr std::size_t task_multiple = 4;
+  static constexpr std::size_t task_multiple = 8;
 
   AlignedVector<int32_t> i, j;       // slot k pairs particles i[k] < j[k]
   std::vector<int64_t> row_start;    // slots of particle n as i: [row_start[n], row_start[n+1])
