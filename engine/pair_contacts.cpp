@@ -102,9 +102,14 @@ int PairContacts::size_state(std::size_t n, const PairForceSettings& s) {
 
 void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
                                       const PairForceSettings& s, Scheduler& sched) {
-  for (int c = 0; c < max_pair_constants; ++c) old_constants_[c].swap(constants_[c]);
-  old_shear_x_.swap(shear_x_), old_shear_y_.swap(shear_y_), old_shear_z_.swap(shear_z_);
-  old_flag_.swap(flag_);
+  // The previous slots' state, merged from and then released (kept, it would double
+  // the per-slot state between rebuilds).
+  AlignedVector<double> old_constants[max_pair_constants];
+  for (int c = 0; c < max_pair_constants; ++c) old_constants[c].swap(constants_[c]);
+  AlignedVector<double> old_shear_x, old_shear_y, old_shear_z;
+  old_shear_x.swap(shear_x_), old_shear_y.swap(shear_y_), old_shear_z.swap(shear_z_);
+  AlignedVector<uint8_t> old_flag;
+  old_flag.swap(flag_);
   const int constant_count = size_state(nl.pair_count(), s);
   const PairParticleView pv = particle_view(p);
   const bool keep_separated = s.contact.history == HistoryMode::keep_until_rebuild;
@@ -119,11 +124,11 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
         if (old == old_end || nl.previous_j[old] != nl.j[k]) continue;  // a new pair
         // What touching_histories would carry, restored as adopt restores it.
         const bool carried =
-            old_flag_[old] != 0 ||
-            (keep_separated && (old_shear_x_[old] != 0 || old_shear_y_[old] != 0 || old_shear_z_[old] != 0));
+            old_flag[old] != 0 ||
+            (keep_separated && (old_shear_x[old] != 0 || old_shear_y[old] != 0 || old_shear_z[old] != 0));
         if (!carried || (keep_separated && !detail::overlaps(pv, box, nl.i.data(), nl.j.data(), k))) continue;
-        shear_x_[k] = old_shear_x_[old], shear_y_[k] = old_shear_y_[old], shear_z_[k] = old_shear_z_[old];
-        for (int q = 0; q < constant_count; ++q) constants_[q][k] = old_constants_[q][old];
+        shear_x_[k] = old_shear_x[old], shear_y_[k] = old_shear_y[old], shear_z_[k] = old_shear_z[old];
+        for (int q = 0; q < constant_count; ++q) constants_[q][k] = old_constants[q][old];
         flag_[k] = 1;
       }
     }

@@ -146,10 +146,6 @@ class PairContacts {
     double force[3], torque[3];
   };
   AlignedVector<JSide> j_side_;
-  // The state of the previous list's slots while adopt_same_indices merges it in.
-  AlignedVector<double> old_constants_[max_pair_constants];
-  AlignedVector<double> old_shear_x_, old_shear_y_, old_shear_z_;
-  AlignedVector<uint8_t> old_flag_;
   int64_t too_deep_ = -1;
 };
 
