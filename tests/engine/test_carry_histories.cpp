@@ -16,18 +16,11 @@
 #include "dilatant/engine/pair_contacts.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/scheduler.hpp"
+#include "physics_support.hpp"
 
 namespace {
 
 using namespace dilatant;
-
-struct Lcg {
-  uint64_t s;
-  double next() {
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(s >> 11) * 0x1.0p-53;
-  }
-};
 
 std::string saved_bytes(const PairContacts& pc, const std::string& name) {
   const std::string path = testing::TempDir() + "/" + name;
@@ -53,19 +46,19 @@ void expect_both_carries_agree(HistoryMode mode) {
   domain.hi = {8 * d, 8 * d, 8 * d};
   domain.periodic = {true, true, false};
   ParticleStore p;
-  Lcg rng{41};
   for (int64_t k = 0; k < 700; ++k) {
+    const auto u = [k](uint64_t q, double lo, double hi) { return dtest::uniform(41, static_cast<uint64_t>(k), q, lo, hi); };
     ParticleInit q;
     q.id = k;
-    q.position = {rng.next() * domain.hi.x, rng.next() * domain.hi.y, rng.next() * domain.hi.z};
-    q.velocity = {0.4 * rng.next() - 0.2, 0.4 * rng.next() - 0.2, 0.4 * rng.next() - 0.2};
-    q.radius = 0.5 * d * (0.8 + 0.4 * rng.next());
+    q.position = {u(0, 0, domain.hi.x), u(1, 0, domain.hi.y), u(2, 0, domain.hi.z)};
+    q.velocity = {u(3, -0.2, 0.2), u(4, -0.2, 0.2), u(5, -0.2, 0.2)};
+    q.radius = 0.5 * d * u(6, 0.8, 1.2);
     p.add(q, 2500.0);
   }
   std::vector<int64_t> index_of_id(p.size());
   for (std::size_t n = 0; n < p.size(); ++n) index_of_id[n] = static_cast<int64_t>(n);
 
-  Material m;
+  const Material m = dtest::table1();
   PairForceSettings s;
   s.contact.history = mode;
   s.timestep = dt;

@@ -69,16 +69,22 @@ double distance_sq(const Case& c, std::size_t a, std::size_t b) {
   return s;
 }
 
+// The list of case c as the engine builds it: cells of 2 r_max + skin.
+NeighborList built_list(const Case& c, int threads) {
+  double rmax = 0;
+  for (double r : c.store.radius) rmax = std::max(rmax, r);
+  CellGrid grid;
+  grid.bin(c.store, c.domain, 2 * rmax + c.skin);
+  Scheduler sched(threads);
+  NeighborList nl;
+  nl.build(c.store, c.domain, grid, c.skin, sched);
+  return nl;
+}
+
 // Checks the list built with `threads` threads; returns the number of pairs.
 std::size_t expect_list_matches_definition(const Case& c, int threads) {
   const ParticleStore& p = c.store;
-  double rmax = 0;
-  for (double r : p.radius) rmax = std::max(rmax, r);
-  CellGrid grid;
-  grid.bin(p, c.domain, 2 * rmax + c.skin);
-  Scheduler sched(threads);
-  NeighborList nl;
-  nl.build(p, c.domain, grid, c.skin, sched);
+  const NeighborList nl = built_list(c, threads);
 
   std::set<std::pair<int32_t, int32_t>> expected;
   for (std::size_t a = 0; a < p.size(); ++a)
@@ -139,13 +145,7 @@ TEST(NeighborList, MatchesTheDefinitionWhenSparse) {
 TEST(NeighborList, SkinCheckBoundAgreesWithMeasurement) {
   Case c = random_case(1500, 13);
   ParticleStore& p = c.store;
-  double rmax = 0;
-  for (double r : p.radius) rmax = std::max(rmax, r);
-  CellGrid grid;
-  grid.bin(p, c.domain, 2 * rmax + c.skin);
-  Scheduler sched(1);
-  NeighborList nl;
-  nl.build(p, c.domain, grid, c.skin, sched);
+  NeighborList nl = built_list(c, 1);
   Lcg rng{17};
   std::vector<Vec3d> v(p.size());
   for (std::size_t n = 0; n < p.size(); ++n) {
@@ -183,13 +183,7 @@ TEST(NeighborList, SkinCheckBoundAgreesWithMeasurement) {
 // Returns the number of shared blocks.
 std::size_t expect_shared_blocks_match_readers(const Case& c) {
   const ParticleStore& p = c.store;
-  double rmax = 0;
-  for (double r : p.radius) rmax = std::max(rmax, r);
-  CellGrid grid;
-  grid.bin(p, c.domain, 2 * rmax + c.skin);
-  Scheduler sched(2);
-  NeighborList nl;
-  nl.build(p, c.domain, grid, c.skin, sched);
+  const NeighborList nl = built_list(c, 2);
 
   const std::size_t block = NeighborList::check_block;
   const std::size_t blocks = (p.size() + block - 1) / block, tasks = nl.task_start.size() - 1;
