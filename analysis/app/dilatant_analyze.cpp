@@ -4,6 +4,8 @@
 #include <tbb/task_arena.h>
 
 #include <chrono>
+#include <cmath>
+#include <initializer_list>
 #include <cstdio>
 #include <iostream>
 
@@ -13,6 +15,15 @@ using namespace dilatant::analysis;
 
 namespace {
 
+// A constant whose bootstrap error is larger than itself is not pinned by the points
+// (too short a run, or too narrow a range of I): say so next to the numbers.
+const char* constrained_note(std::initializer_list<Estimate> estimates) {
+  for (const Estimate& e : estimates)
+    if (!(e.bootstrap_error <= std::abs(e.value)))
+      return "; poorly constrained: a bootstrap error exceeds its constant (run longer or widen the range of I)";
+  return "";
+}
+
 void print_summary(const AnalysisResult& r, double seconds) {
   for (const Profile& p : r.profiles) {
     std::printf("%s: %zu frames (steps %lld-%lld), %zu positions x %zu points, cutoff %.3g m\n", p.series.c_str(),
@@ -20,16 +31,17 @@ void print_summary(const AnalysisResult& r, double seconds) {
                 p.points_per_position, p.cutoff);
   }
   if (r.phi_fit.ok) {
-    std::printf("phi(I): phi_c = %.4f +- %.4f, A = %.4f +- %.4f (%zu points, bootstrap errors)\n",
+    std::printf("phi(I): phi_c = %.4f +- %.4f, A = %.4f +- %.4f (%zu points, bootstrap errors%s)\n",
                 r.phi_fit.phi_c.value, r.phi_fit.phi_c.bootstrap_error, r.phi_fit.A.value,
-                r.phi_fit.A.bootstrap_error, r.phi_fit.points);
+                r.phi_fit.A.bootstrap_error, r.phi_fit.points, constrained_note({r.phi_fit.phi_c, r.phi_fit.A}));
   } else {
     std::printf("phi(I): not fitted (%zu usable points)\n", r.phi_fit.points);
   }
   if (r.mu_fit.ok) {
-    std::printf("mu(I): mu_s = %.4f +- %.4f, mu_2 = %.4f +- %.4f, I_0 = %.4g +- %.4g (%zu points)\n",
+    std::printf("mu(I): mu_s = %.4f +- %.4f, mu_2 = %.4f +- %.4f, I_0 = %.4g +- %.4g (%zu points%s)\n",
                 r.mu_fit.mu_s.value, r.mu_fit.mu_s.bootstrap_error, r.mu_fit.mu_2.value,
-                r.mu_fit.mu_2.bootstrap_error, r.mu_fit.I_0.value, r.mu_fit.I_0.bootstrap_error, r.mu_fit.points);
+                r.mu_fit.mu_2.bootstrap_error, r.mu_fit.I_0.value, r.mu_fit.I_0.bootstrap_error, r.mu_fit.points,
+                constrained_note({r.mu_fit.mu_s, r.mu_fit.mu_2, r.mu_fit.I_0}));
   } else {
     std::printf("mu(I): not fitted (%zu usable points)\n", r.mu_fit.points);
   }
