@@ -185,8 +185,10 @@ void NeighborList::mark_shared_blocks(Scheduler& s) {
       for (auto t = static_cast<std::size_t>(task_of(first)); t < tasks && task_start[t] < last; ++t)
         r.push_back(static_cast<int32_t>(t));  // more than one if it straddles tasks
       for (std::size_t a = first; a < last; ++a)
-        for (int64_t m = column_start[a]; m < column_remote_end[a]; ++m)
-          r.push_back(task_of(static_cast<std::size_t>(i[static_cast<std::size_t>(column_slots[static_cast<std::size_t>(m)])])));
+        for (int64_t m = column_start[a]; m < column_remote_end[a]; ++m) {
+          const auto slot = static_cast<std::size_t>(column_slots[static_cast<std::size_t>(m)]);
+          r.push_back(task_of(static_cast<std::size_t>(i[slot])));
+        }
       std::sort(r.begin(), r.end());
       r.erase(std::unique(r.begin(), r.end()), r.end());
     }
@@ -206,7 +208,8 @@ void NeighborList::mark_shared_blocks(Scheduler& s) {
   task_shared.resize(task_shared_start[tasks]);
   std::vector<std::size_t> fill(task_shared_start.begin(), task_shared_start.end() - 1);
   for (std::size_t q = 0; q < shared_blocks.size(); ++q)
-    for (int32_t t : readers[shared_blocks[q]]) task_shared[fill[static_cast<std::size_t>(t)]++] = static_cast<int32_t>(q);
+    for (int32_t t : readers[shared_blocks[q]])
+      task_shared[fill[static_cast<std::size_t>(t)]++] = static_cast<int32_t>(q);
 }
 
 bool NeighborList::moved_in_block(const ParticleStore& p, std::size_t begin, std::size_t end, double step) {

@@ -289,7 +289,8 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
   const NeighborList& nl = neighbors_;
   const std::size_t tasks = nl.task_start.size() - 1;
   std::vector<std::atomic<int32_t>> readers_left(nl.shared_blocks.size());
-  for (std::size_t q = 0; q < readers_left.size(); ++q) readers_left[q].store(nl.shared_readers[q], std::memory_order_relaxed);
+  for (std::size_t q = 0; q < readers_left.size(); ++q)
+    readers_left[q].store(nl.shared_readers[q], std::memory_order_relaxed);
   std::vector<char> moved_in_task(tasks, 0);
   auto task_done = [&](std::size_t task) {
     bool moved = false;

@@ -47,7 +47,9 @@ void expect_both_carries_agree(HistoryMode mode) {
   domain.periodic = {true, true, false};
   ParticleStore p;
   for (int64_t k = 0; k < 700; ++k) {
-    const auto u = [k](uint64_t q, double lo, double hi) { return dtest::uniform(41, static_cast<uint64_t>(k), q, lo, hi); };
+    const auto u = [k](uint64_t q, double lo, double hi) {
+      return dtest::uniform(41, static_cast<uint64_t>(k), q, lo, hi);
+    };
     ParticleInit q;
     q.id = k;
     q.position = {u(0, 0, domain.hi.x), u(1, 0, domain.hi.y), u(2, 0, domain.hi.z)};

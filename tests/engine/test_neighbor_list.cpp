@@ -207,7 +207,8 @@ std::size_t expect_shared_blocks_match_readers(const Case& c) {
   }
   EXPECT_EQ(nl.shared_blocks, shared);
   for (std::size_t q = 0; q < std::min(shared.size(), nl.shared_readers.size()); ++q)
-    EXPECT_EQ(static_cast<std::size_t>(nl.shared_readers[q]), readers[shared[q]].size()) << "shared block " << shared[q];
+    EXPECT_EQ(static_cast<std::size_t>(nl.shared_readers[q]), readers[shared[q]].size())
+        << "shared block " << shared[q];
   std::vector<int> unshared_owners(blocks, 0);
   for (std::size_t t = 0; t < tasks; ++t) {
     std::set<std::size_t> listed, expected;
