@@ -231,18 +231,6 @@ void Simulation::rebuild(bool reorder) {
     pairs_.adopt(neighbors_, store_, domain_.minimum_image(), pair_settings_, carried, index_of_id_, scheduler_);
 }
 
-template <class Block>
-bool Simulation::any_particle_block(const Block& block) {
-  std::vector<char> any((store_.size() + particle_chunk - 1) / particle_chunk, 0);
-  scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t chunk_begin, std::size_t chunk_end) {
-    bool a = false;
-    for (std::size_t begin = chunk_begin; begin < chunk_end; begin += l1_block)
-      a |= block(begin, std::min(chunk_end, begin + l1_block));
-    any[chunk_begin / particle_chunk] = a;
-  });
-  return std::any_of(any.begin(), any.end(), [](char c) { return c != 0; });
-}
-
 bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_integrate) {
   const Vec3d g = settings_.gravity;
   const int nmat = static_cast<int>(materials_.size());
@@ -251,9 +239,10 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
   // t), what it receives as j from earlier tasks, gravity, walls, the half kick(s)
   // and, within a run, the next step's drift. Each is its own loop over an L1 block,
   // so that the plain ones vectorise. Whether the block moved beyond the skin check.
-  auto finish_block = [&](std::size_t begin, std::size_t end) {
+  // Only a shared block can hold a particle that receives from an earlier task.
+  auto finish_block = [&](std::size_t begin, std::size_t end, bool shared) {
     ParticleStore& p = store_;
-    for (std::size_t n = begin; n < end; ++n) {
+    for (std::size_t n = begin; shared && n < end; ++n) {
       if (!pairs_.receives_remote_as_j(neighbors_, n)) continue;
       Vec3d f = p.force(n), t = p.torque(n);
       pairs_.add_remote_as_j(neighbors_, n, f, t);
@@ -278,8 +267,8 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
     kick<true>(store_, kick_v_.data(), kick_w_.data(), begin, end);
     return drift_and_check(begin, end);
   };
-  auto block = [&](std::size_t b) {
-    return finish_block(b * l1_block, std::min(store_.size(), (b + 1) * l1_block));
+  auto block = [&](std::size_t b, bool shared) {
+    return finish_block(b * l1_block, std::min(store_.size(), (b + 1) * l1_block), shared);
   };
 
   // A block is finished by the last of the force tasks that read it, as soon as that
@@ -296,11 +285,11 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
     bool moved = false;
     const auto [first, end] = nl.task_blocks(task);
     for (std::size_t b = first; b < end; ++b)
-      if (!nl.block_shared[b]) moved |= block(b);
+      if (!nl.block_shared[b]) moved |= block(b, false);
     // acq_rel: the task finishing a shared block sees what every other reader wrote.
     for (std::size_t m = nl.task_shared_start[task]; m < nl.task_shared_start[task + 1]; ++m) {
       const auto q = static_cast<std::size_t>(nl.task_shared[m]);
-      if (readers_left[q].fetch_sub(1, std::memory_order_acq_rel) == 1) moved |= block(nl.shared_blocks[q]);
+      if (readers_left[q].fetch_sub(1, std::memory_order_acq_rel) == 1) moved |= block(nl.shared_blocks[q], true);
     }
     moved_in_task[task] = moved;
   };
@@ -330,10 +319,15 @@ void Simulation::translate_walls() {
 }
 
 bool Simulation::initial_integrate() {
-  const bool moved =
-      any_particle_block([&](std::size_t begin, std::size_t end) { return kick_and_drift(begin, end); });
+  std::vector<char> moved((store_.size() + particle_chunk - 1) / particle_chunk, 0);
+  scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t chunk_begin, std::size_t chunk_end) {
+    bool any = false;
+    for (std::size_t begin = chunk_begin; begin < chunk_end; begin += l1_block)
+      any |= kick_and_drift(begin, std::min(chunk_end, begin + l1_block));
+    moved[chunk_begin / particle_chunk] = any;
+  });
   translate_walls();
-  return moved;
+  return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
 }
 
 void Simulation::run(int64_t steps) {

@@ -86,8 +86,7 @@ class NeighborList {
   std::vector<int32_t> task_shared;
   /// The whole blocks within task t: [first, second).
   std::pair<std::size_t, std::size_t> task_blocks(std::size_t t) const {
-    const std::size_t n = column_remote_end.size();
-    const std::size_t end = task_start[t + 1];
+    const std::size_t n = task_start.back(), end = task_start[t + 1];
     return {(task_start[t] + check_block - 1) / check_block,
             end == n ? (n + check_block - 1) / check_block : end / check_block};
   }

@@ -112,10 +112,6 @@ class Simulation {
   bool drift_and_check(std::size_t begin, std::size_t end);
   /// Walls that translate move by velocity * dt (at the start of a step).
   void translate_walls();
-  /// Runs block(begin, end) -> bool over the particles, in L1-sized blocks within
-  /// fixed chunks (in parallel over chunks); whether any block returned true.
-  template <class Block>
-  bool any_particle_block(const Block& block);
   void check_health(const char* where);
   void update_index_of_id();
   void update_kick_factors();
