@@ -50,7 +50,7 @@ void BM_PairKernel(benchmark::State& state) {
   PairContacts pc = sim->pair_contacts();
   const NeighborList& nl = sim->neighbors();
   const SimulationSettings& ss = sim->settings();
-  PairForceSettings fs;
+  ForceSettings fs;
   fs.model = model;
   fs.contact = ss.contact;
   fs.use_simd = UseSimd;

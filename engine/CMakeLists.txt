@@ -5,6 +5,8 @@ add_library(dilatant_engine STATIC
   particle_store.cpp
   simulation.cpp
   triangle_mesh.cpp
+  block_finisher.cpp
+  integrator.cpp
   wall.cpp
   wall_contacts.cpp)
 target_include_directories(dilatant_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

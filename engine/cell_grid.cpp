@@ -7,7 +7,8 @@ namespace dilatant {
 
 void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell) {
   const std::size_t n = p.size();
-  std::array<double, 3> lo{}, width{};
+  std::array<double, 3>& lo = lo_;
+  std::array<double, 3>& width = width_;
   const std::array<int, 3> old_dims = dims_;
   const std::array<bool, 3> old_periodic = periodic_;
   for (int a = 0; a < 3; ++a) {

@@ -76,7 +76,7 @@ void size_for_slots(V& v, std::size_t n) {
 }  // namespace
 
 void PairContacts::set_law_constants(std::size_t k, const NeighborList& nl, const ParticleStore& p,
-                                     const PairForceSettings& s) {
+                                     const ForceSettings& s) {
   const auto a = static_cast<std::size_t>(nl.i[k]);
   const auto b = static_cast<std::size_t>(nl.j[k]);
   const MaterialPair& m = materials_[static_cast<std::size_t>(p.material[a] * material_count_ + p.material[b])];
@@ -88,7 +88,7 @@ void PairContacts::set_law_constants(std::size_t k, const NeighborList& nl, cons
   });
 }
 
-int PairContacts::size_state(std::size_t n, const PairForceSettings& s) {
+int PairContacts::size_state(std::size_t n, const ForceSettings& s) {
   // Sized without copying or zeroing (the caller sets every slot).
   for (auto* v : {&shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) size_for_slots(*v, n);
   // One material: one friction for every pair, and no per-slot array to fill and read.
@@ -101,7 +101,7 @@ int PairContacts::size_state(std::size_t n, const PairForceSettings& s) {
 }
 
 void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
-                                      const PairForceSettings& s, Scheduler& sched) {
+                                      const ForceSettings& s, Scheduler& sched) {
   // The previous slots' state, merged from and then released (kept, it would double
   // the per-slot state between rebuilds).
   AlignedVector<double> old_constants[max_pair_constants];
@@ -136,7 +136,7 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
 }
 
 void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
-                         const PairForceSettings& s, const CarriedHistories& carried,
+                         const ForceSettings& s, const CarriedHistories& carried,
                          const std::vector<int64_t>& index_of_id, Scheduler& sched) {
   const std::size_t n = nl.pair_count();
   const int constant_count = size_state(n, s);
@@ -175,7 +175,7 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
 }
 
 void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box,
-                           const PairForceSettings& s, bool update_history, bool record_forces,
+                           const ForceSettings& s, bool update_history, bool record_forces,
                            Scheduler& sched, const std::function<void(std::size_t task)>& task_done) {
   const PairParticleView pv = particle_view(p);
   PairStateView sv{};

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "dilatant/engine/error.hpp"
+#include "dilatant/engine/integrator.hpp"
 #include "dilatant/kernels/simd.hpp"
 
 namespace dilatant {
@@ -22,103 +23,6 @@ constexpr std::size_t l1_block = 128;
 static_assert(l1_block == NeighborList::check_block && particle_chunk % l1_block == 0,
               "the skin check's blocks are the integrator's");
 
-
-// Half a velocity Verlet kick. The factors are fix nve/sphere's dt/2/m and
-// dt/2/0.4/(r^2 m), computed with its arithmetic once per particle (the same values
-// it recomputes every step), and zero for kinematic particles, which keep the
-// velocity they were given.
-// With `twice`, the step's last half kick and the next step's first, which use the
-// same force: the same two additions, in one pass over the velocities.
-template <bool Twice = false>
-void kick(ParticleStore& p, const double* __restrict kv, const double* __restrict kw, std::size_t begin,
-          std::size_t end) {
-  double* __restrict vx = p.vx.data();
-  double* __restrict vy = p.vy.data();
-  double* __restrict vz = p.vz.data();
-  double* __restrict wx = p.wx.data();
-  double* __restrict wy = p.wy.data();
-  double* __restrict wz = p.wz.data();
-  const double* __restrict fx = p.fx.data();
-  const double* __restrict fy = p.fy.data();
-  const double* __restrict fz = p.fz.data();
-  const double* __restrict tx = p.tx.data();
-  const double* __restrict ty = p.ty.data();
-  const double* __restrict tz = p.tz.data();
-#pragma GCC ivdep  // the arrays are distinct (restrict on locals does not convince GCC 12)
-  for (std::size_t n = begin; n < end; ++n) {
-    const double ax = kv[n] * fx[n], ay = kv[n] * fy[n], az = kv[n] * fz[n];
-    const double bx = kw[n] * tx[n], by = kw[n] * ty[n], bz = kw[n] * tz[n];
-    if constexpr (Twice) {
-      vx[n] = (vx[n] + ax) + ax, vy[n] = (vy[n] + ay) + ay, vz[n] = (vz[n] + az) + az;
-      wx[n] = (wx[n] + bx) + bx, wy[n] = (wy[n] + by) + by, wz[n] = (wz[n] + bz) + bz;
-    } else {
-      vx[n] += ax, vy[n] += ay, vz[n] += az;
-      wx[n] += bx, wy[n] += by, wz[n] += bz;
-    }
-  }
-}
-
-// m g on the free particles of [begin, end).
-void add_gravity(ParticleStore& p, const Vec3d& g, std::size_t begin, std::size_t end) {
-  double* __restrict fx = p.fx.data();
-  double* __restrict fy = p.fy.data();
-  double* __restrict fz = p.fz.data();
-  const Group* __restrict group = p.group.data();
-  const double* __restrict mass = p.mass.data();
-#pragma GCC ivdep
-  for (std::size_t n = begin; n < end; ++n) {
-    const bool free = group[n] == Group::free;
-    fx[n] = free ? fx[n] + mass[n] * g.x : fx[n];
-    fy[n] = free ? fy[n] + mass[n] * g.y : fy[n];
-    fz[n] = free ? fz[n] + mass[n] * g.z : fz[n];
-  }
-}
-
-// The drift of [begin, end): x += dt v. Returns a bound on how far it moved any of
-// them: dt |v|max, with room for the rounding of dt v and of the sum (an ulp of the
-// largest coordinate); NaN if a velocity is not finite. The bound is a second loop
-// over the block, still in L1.
-double drift(ParticleStore& p, double dt, std::size_t begin, std::size_t end) {
-  double* __restrict x = p.x.data();
-  double* __restrict y = p.y.data();
-  double* __restrict z = p.z.data();
-  const double* __restrict vx = p.vx.data();
-  const double* __restrict vy = p.vy.data();
-  const double* __restrict vz = p.vz.data();
-#pragma GCC ivdep
-  for (std::size_t n = begin; n < end; ++n) x[n] += dt * vx[n], y[n] += dt * vy[n], z[n] += dt * vz[n];
-  // In SIMD batches by hand: GCC 12 does not vectorise max reductions of doubles
-  // without -ffast-math. |v|^2 is not finite if a velocity is not.
-  using simd::Batch;
-  constexpr std::size_t w = simd::width;
-  const Batch big(std::numeric_limits<double>::max());
-  Batch v2max_b(0.0), xmax_b(0.0);
-  auto not_finite_b = Batch(0.0) != Batch(0.0);
-  std::size_t n = begin;
-  for (; n + w <= end; n += w) {
-    const Batch a = Batch::load_unaligned(vx + n), b = Batch::load_unaligned(vy + n), c = Batch::load_unaligned(vz + n);
-    const Batch v2 = a * a + b * b + c * c;
-    not_finite_b = not_finite_b | !(v2 <= big);
-    v2max_b = simd::max(v2max_b, v2);
-    xmax_b = simd::max(xmax_b, simd::max(simd::abs(Batch::load_unaligned(x + n)),
-                                         simd::max(simd::abs(Batch::load_unaligned(y + n)),
-                                                   simd::abs(Batch::load_unaligned(z + n)))));
-  }
-  alignas(64) double lanes[2][w];
-  v2max_b.store_aligned(lanes[0]);
-  xmax_b.store_aligned(lanes[1]);
-  double v2max = 0, xmax = 0;
-  bool not_finite = simd::any(not_finite_b);
-  for (std::size_t l = 0; l < w; ++l) v2max = std::max(v2max, lanes[0][l]), xmax = std::max(xmax, lanes[1][l]);
-  for (; n < end; ++n) {
-    const double v2 = vx[n] * vx[n] + vy[n] * vy[n] + vz[n] * vz[n];
-    not_finite |= !(v2 <= std::numeric_limits<double>::max());
-    v2max = std::max(v2max, v2);
-    xmax = std::max(xmax, std::max(std::fabs(x[n]), std::max(std::fabs(y[n]), std::fabs(z[n]))));
-  }
-  if (not_finite) return std::numeric_limits<double>::quiet_NaN();
-  return dt * std::sqrt(v2max) * (1 + 1e-12) + 0x1p-51 * xmax;
-}
 
 std::string vec_text(const Vec3d& v) {
   char buf[96];
@@ -139,9 +43,8 @@ Simulation::Simulation(const Domain& domain, std::vector<Material> materials, co
   material_pairs_.resize(m * m);
   for (std::size_t a = 0; a < m; ++a)
     for (std::size_t b = 0; b < m; ++b) material_pairs_[a * m + b] = combine(materials_[a], materials_[b]);
-  pair_settings_ = {settings_.model, settings_.contact, settings_.use_simd, settings_.timestep,
-                    settings_.max_overlap_fraction};
   pairs_.set_materials(material_pairs_, static_cast<int>(m));
+  wall_contacts_.set_materials(material_pairs_, static_cast<int>(m));
 }
 
 void Simulation::add_particle(const ParticleInit& p) {
@@ -190,9 +93,8 @@ void Simulation::setup() {
   if (store_.size() > 64 * (static_cast<std::size_t>(*std::max_element(store_.id.begin(), store_.id.end())) + 1))
     throw SimulationError("particle ids are too sparse");
   update_index_of_id();
-  wall_contacts_.resize(walls_.size(), store_.size());
   rebuild(true);
-  compute_forces(false, false);  // also reports overlaps beyond the sane fraction
+  compute_forces(ForcePass::setup);  // also reports overlaps beyond the sane fraction
   check_health("set-up");
   set_up_ = true;
 }
@@ -204,7 +106,7 @@ void Simulation::rebuild(bool reorder) {
                             pairs_.size() == neighbors_.pair_count();
   const CarriedHistories carried =
       same_indices ? CarriedHistories{}
-                   : pairs_.touching_histories(neighbors_, store_, pair_settings_.contact.history, scheduler_);
+                   : pairs_.touching_histories(neighbors_, store_, settings_.contact.history, scheduler_);
   scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {
       store_.x[n] = domain_.wrap(0, store_.x[n]);
@@ -216,65 +118,34 @@ void Simulation::rebuild(bool reorder) {
   const double rmax = store_.size() ? *std::max_element(store_.radius.begin(), store_.radius.end()) : 0.0;
   const double cell = 2 * rmax + settings_.skin;
   grid_.bin(store_, domain_, cell);
+  std::vector<std::size_t> order;
   if (reorder) {
-    std::vector<std::size_t> order(grid_.cell_order().begin(), grid_.cell_order().end());
+    order.assign(grid_.cell_order().begin(), grid_.cell_order().end());
     store_.permute(order);
-    wall_contacts_.permute(order);
     update_index_of_id();
     update_kick_factors();
     grid_.bin(store_, domain_, cell);
   }
   neighbors_.build(store_, domain_, grid_, settings_.skin, scheduler_);
   if (same_indices)
-    pairs_.adopt_same_indices(neighbors_, store_, domain_.minimum_image(), pair_settings_, scheduler_);
+    pairs_.adopt_same_indices(neighbors_, store_, domain_.minimum_image(), settings_, scheduler_);
   else
-    pairs_.adopt(neighbors_, store_, domain_.minimum_image(), pair_settings_, carried, index_of_id_, scheduler_);
+    pairs_.adopt(neighbors_, store_, domain_.minimum_image(), settings_, carried, index_of_id_, scheduler_);
+  wall_contacts_.build(walls_, store_, grid_, settings_.skin, reorder ? &order : nullptr);
 }
 
-bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_integrate) {
-  const Vec3d g = settings_.gravity;
-  const int nmat = static_cast<int>(materials_.size());
-  const bool integrate = final_kick && then_integrate;
-  // Per particle, in this order: the pair forces of its own task (already in f and
-  // t), what it receives as j from earlier tasks, gravity, walls, the half kick(s)
-  // and, within a run, the next step's drift. Each is its own loop over an L1 block,
-  // so that the plain ones vectorise. Whether the block moved beyond the skin check.
-  // Only a shared block can hold a particle that receives from an earlier task.
-  auto finish_block = [&](std::size_t begin, std::size_t end, bool shared) {
-    ParticleStore& p = store_;
-    for (std::size_t n = begin; shared && n < end; ++n) {
-      if (!pairs_.receives_remote_as_j(neighbors_, n)) continue;
-      Vec3d f = p.force(n), t = p.torque(n);
-      pairs_.add_remote_as_j(neighbors_, n, f, t);
-      p.fx[n] = f.x, p.fy[n] = f.y, p.fz[n] = f.z;
-      p.tx[n] = t.x, p.ty[n] = t.y, p.tz[n] = t.z;
-    }
-    if (g.x != 0 || g.y != 0 || g.z != 0) add_gravity(p, g, begin, end);
-    if (!walls_.empty())
-      for (std::size_t n = begin; n < end; ++n) {
-        if (!p.is_free(n)) continue;
-        Vec3d f = p.force(n), t = p.torque(n);
-        wall_contacts_.apply(walls_, material_pairs_, nmat, pair_settings_, p, n, update_history, f, t);
-        p.fx[n] = f.x, p.fy[n] = f.y, p.fz[n] = f.z;
-        p.tx[n] = t.x, p.ty[n] = t.y, p.tz[n] = t.z;
-      }
-    if (!final_kick) return false;
-    if (!integrate) {
-      kick(store_, kick_v_.data(), kick_w_.data(), begin, end);
-      return false;
-    }
-    // This step's last half kick, then the next step's first half kick and drift.
-    kick<true>(store_, kick_v_.data(), kick_w_.data(), begin, end);
-    return drift_and_check(begin, end);
-  };
+bool Simulation::compute_forces(ForcePass pass) {
+  const BlockFinisher finish({store_, neighbors_, pairs_, walls_, wall_contacts_, settings_, settings_.gravity,
+                              kick_v_.data(), kick_w_.data()},
+                             pass);
   auto block = [&](std::size_t b, bool shared) {
-    return finish_block(b * l1_block, std::min(store_.size(), (b + 1) * l1_block), shared);
+    return finish(b * l1_block, std::min(store_.size(), (b + 1) * l1_block), shared);
   };
 
   // A block is finished by the last of the force tasks that read it, as soon as that
   // task's sums are stored: no task waits for another, no second pass over the
   // particles follows, and most blocks are finished by the core that just summed
-  // them. Each particle gets the same arithmetic whichever thread does it.
+  // them.
   const NeighborList& nl = neighbors_;
   const std::size_t tasks = nl.task_start.size() - 1;
   std::vector<std::atomic<int32_t>> readers_left(nl.shared_blocks.size());
@@ -295,11 +166,12 @@ bool Simulation::compute_forces(bool update_history, bool final_kick, bool then_
   };
   // The contact forces kept for output are those of a run's last step: within a run
   // no one reads them.
-  const bool record_forces = !integrate;
-  pairs_.compute(neighbors_, store_, domain_.minimum_image(), pair_settings_, update_history, record_forces,
-                 scheduler_, task_done);
+  const bool update_history = pass != ForcePass::setup;
+  const bool record_forces = pass != ForcePass::within_run;
+  pairs_.compute(neighbors_, store_, domain_.minimum_image(), settings_, update_history, record_forces, scheduler_,
+                 task_done);
   check_overlaps();
-  if (integrate) translate_walls();
+  if (pass == ForcePass::within_run) translate_walls();
   return std::any_of(moved_in_task.begin(), moved_in_task.end(), [](char c) { return c != 0; });
 }
 
@@ -332,8 +204,8 @@ bool Simulation::initial_integrate() {
 
 void Simulation::run(int64_t steps) {
   setup();
-  // Within a run, a step's last pass also does the next step's first (compute_forces
-  // with then_integrate); the last step of the run ends at the step boundary.
+  // Within a run, a step's last pass also does the next step's first
+  // (ForcePass::within_run); the last step of the run ends at the step boundary.
   bool integrated = false, moved = false;
   for (int64_t s = 0; s < steps; ++s) {
     if (!integrated) moved = initial_integrate();
@@ -341,9 +213,11 @@ void Simulation::run(int64_t steps) {
       const bool reorder = settings_.reorder_every > 0 &&
                            neighbors_.builds() % static_cast<std::size_t>(settings_.reorder_every) == 0;
       rebuild(reorder);
+    } else if (!walls_.empty()) {
+      wall_contacts_.refresh_if_moved(walls_, store_, grid_);
     }
     integrated = s + 1 < steps;
-    moved = compute_forces(true, true, integrated);
+    moved = compute_forces(integrated ? ForcePass::within_run : ForcePass::last_step);
     ++step_;
     time_ += settings_.timestep;
     if (settings_.health_check_every > 0 && step_ % settings_.health_check_every == 0) check_health("step");
@@ -428,12 +302,10 @@ std::vector<PairContactRecord> Simulation::pair_contact_records() const {
 
 std::vector<WallContactRecord> Simulation::wall_contact_records() const {
   std::vector<WallContactRecord> out;
-  const auto& states = wall_contacts_.states();
+  const WallContacts& c = wall_contacts_;
   for (std::size_t n = 0; n < store_.size(); ++n)
-    for (std::size_t w = 0; w < states.size(); ++w)
-      if (states[w].touching[n])
-        out.push_back({store_.id[n], static_cast<int>(w), {states[w].fx[n], states[w].fy[n], states[w].fz[n]},
-                       {states[w].px[n], states[w].py[n], states[w].pz[n]}});
+    for (std::size_t k = c.row_begin(n); k < c.row_end(n); ++k)
+      if (c.touching(k)) out.push_back({store_.id[n], c.wall(k), c.force(k), c.point(k)});
   return out;
 }
 
@@ -453,7 +325,7 @@ namespace dilatant {
 
 namespace {
 constexpr uint64_t checkpoint_magic = 0x544b43544e414c49ULL;  // "ILANTCKT"
-constexpr uint32_t checkpoint_version = 1;
+constexpr uint32_t checkpoint_version = 2;  // 2: walls through a candidate list
 }  // namespace
 
 void Simulation::save_checkpoint(const std::string& path) const {
@@ -495,10 +367,12 @@ void Simulation::load_checkpoint(const std::string& path) {
   store_.load(r);
   neighbors_.load(r);
   pairs_.load(r);
-  wall_contacts_.resize(walls_.size(), store_.size());
-  wall_contacts_.load(r);
+  wall_contacts_.load(r, walls_.size(), store_.size());
   update_index_of_id();
   update_kick_factors();
+  // The grid the walls' candidate search reads between rebuilds (refresh_if_moved).
+  const double rmax = store_.size() ? *std::max_element(store_.radius.begin(), store_.radius.end()) : 0.0;
+  grid_.bin(store_, domain_, 2 * rmax + settings_.skin);
   set_up_ = true;
 }
 

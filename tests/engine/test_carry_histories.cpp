@@ -61,7 +61,7 @@ void expect_both_carries_agree(HistoryMode mode) {
   for (std::size_t n = 0; n < p.size(); ++n) index_of_id[n] = static_cast<int64_t>(n);
 
   const Material m = dtest::table1();
-  PairForceSettings s;
+  ForceSettings s;
   s.contact.history = mode;
   s.timestep = dt;
   Scheduler sched(2);

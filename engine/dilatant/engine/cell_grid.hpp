@@ -27,6 +27,11 @@ class CellGrid {
   /// The distinct cells adjacent to c (itself included, at most 27), ascending.
   const int32_t* neighbours_begin(std::size_t c) const { return neighbours_.data() + 27 * c; }
   const int32_t* neighbours_end(std::size_t c) const { return neighbours_.data() + 27 * c + neighbour_count_[c]; }
+  /// The grid's geometry: cells per axis, the lower corner and the cell edge (m)
+  /// along axis a. Cell (kx, ky, kz) is index (kz * dims[1] + ky) * dims[0] + kx.
+  const std::array<int, 3>& dims() const { return dims_; }
+  double lo(int a) const { return lo_[static_cast<std::size_t>(a)]; }
+  double width(int a) const { return width_[static_cast<std::size_t>(a)]; }
   /// Particle indices ordered by cell: the order used to sort the store for locality.
   const std::vector<int64_t>& cell_order() const { return sorted_; }
 
@@ -35,6 +40,7 @@ class CellGrid {
   void tabulate_neighbours();
 
   std::array<int, 3> dims_{0, 0, 0};
+  std::array<double, 3> lo_{0, 0, 0}, width_{0, 0, 0};
   std::vector<int32_t> neighbours_;      // 27 slots per cell, neighbour_count_ used
   std::vector<uint8_t> neighbour_count_;
   std::array<bool, 3> periodic_{false, false, false};

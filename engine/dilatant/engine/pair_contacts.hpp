@@ -11,6 +11,7 @@
 #include "dilatant/engine/aligned_vector.hpp"
 #include "dilatant/engine/contact_model.hpp"
 #include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/force_settings.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/scheduler.hpp"
@@ -30,14 +31,6 @@ struct CarriedHistory {
 /// them would be a serial copy of every record).
 using CarriedHistories = std::vector<std::vector<CarriedHistory>>;
 
-struct PairForceSettings {
-  ContactModel model = ContactModel::hooke;
-  ContactSettings contact;
-  bool use_simd = true;
-  double timestep = 1e-6;
-  double max_overlap_fraction = 0.5;  // of the smaller radius; compute() reports deeper ones
-};
-
 class PairContacts {
  public:
   /// The histories to carry across a rebuild (by id): the pairs that touched at the
@@ -54,7 +47,7 @@ class PairContacts {
   /// keep_until_rebuild a history is restored only if the pair overlaps in the current
   /// positions, as LIGGGHTS 3.8's neighbour build does (neigh_gran.cpp); others start
   /// from zero.
-  void adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box, const PairForceSettings& s,
+  void adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box, const ForceSettings& s,
              const CarriedHistories& carried, const std::vector<int64_t>& index_of_id,
              Scheduler& sched);
 
@@ -63,7 +56,7 @@ class PairContacts {
   /// old row (nl.previous_j) and new row are both sorted by j, so one merge per row
   /// finds every pair's old slot, with no records, ids or searches.
   void adopt_same_indices(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
-                          const PairForceSettings& s, Scheduler& sched);
+                          const ForceSettings& s, Scheduler& sched);
 
   /// The combined materials, material_count^2 of them (a, b at a * count + b).
   void set_materials(const std::vector<MaterialPair>& materials, int material_count) {
@@ -76,7 +69,7 @@ class PairContacts {
   /// particle receives from pairs of earlier tasks waits for add_remote_as_j. With
   /// record_forces, each touching slot's force is kept for force(k) (output).
   /// task_done(t), if given, runs on task t's thread once its sums are stored.
-  void compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box, const PairForceSettings& s,
+  void compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box, const ForceSettings& s,
                bool update_history, bool record_forces, Scheduler& sched,
                const std::function<void(std::size_t task)>& task_done = {});
 
@@ -115,7 +108,7 @@ class PairContacts {
  private:
   /// Sizes the per-slot state for n slots, contents left to the caller; returns the
   /// law's constant count.
-  int size_state(std::size_t n, const PairForceSettings& s);
+  int size_state(std::size_t n, const ForceSettings& s);
   /// Slot k as a pair that has not touched since the build.
   void clear_slot(std::size_t k, const NeighborList& nl, const ParticleStore& p, int constant_count) {
     shear_x_[k] = shear_y_[k] = shear_z_[k] = force_x_[k] = force_y_[k] = force_z_[k] = 0;
@@ -128,7 +121,7 @@ class PairContacts {
     }
   }
   /// The law constants of slot k, from its particles and materials (PHYSICS.md).
-  void set_law_constants(std::size_t k, const NeighborList& nl, const ParticleStore& p, const PairForceSettings& s);
+  void set_law_constants(std::size_t k, const NeighborList& nl, const ParticleStore& p, const ForceSettings& s);
 
   // The combined materials (set_materials).
   std::vector<MaterialPair> materials_;

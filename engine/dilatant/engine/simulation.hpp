@@ -11,9 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "dilatant/engine/block_finisher.hpp"
 #include "dilatant/engine/cell_grid.hpp"
 #include "dilatant/engine/contact_model.hpp"
 #include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/force_settings.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/pair_contacts.hpp"
 #include "dilatant/engine/particle_store.hpp"
@@ -23,17 +25,14 @@
 
 namespace dilatant {
 
-struct SimulationSettings {
-  double timestep = 1e-6;          // s
+/// The run's settings: the contact loops' (ForceSettings: model, contact switches,
+/// use_simd, timestep, max_overlap_fraction) and the rest.
+struct SimulationSettings : ForceSettings {
   double skin = 1e-4;              // m
   Vec3d gravity{0, 0, 0};          // m/s^2
-  ContactModel model = ContactModel::hooke;
-  ContactSettings contact;
-  bool use_simd = true;            // false: the scalar reference kernel
   int threads = 1;
   int reorder_every = 10;          // sort particles by cell every this many rebuilds (0: never)
   int health_check_every = 100;    // steps between blow-up checks (also at every rebuild)
-  double max_overlap_fraction = 0.5;  // of the smaller radius; beyond it the run stops
 };
 
 /// A pair contact or wall contact as handed to output code (ids, not indices).
@@ -75,11 +74,12 @@ class Simulation {
 
   ParticleStore& particles() { return store_; }
   const ParticleStore& particles() const { return store_; }
-  std::vector<Wall>& walls() { return walls_; }
+  const std::vector<Wall>& walls() const { return walls_; }
   const Domain& domain() const { return domain_; }
   const SimulationSettings& settings() const { return settings_; }
   const NeighborList& neighbors() const { return neighbors_; }
   const PairContacts& pair_contacts() const { return pairs_; }
+  const WallContacts& wall_contacts() const { return wall_contacts_; }
   int64_t step() const { return step_; }
   double time() const { return time_; }
   int threads() const { return scheduler_.threads(); }
@@ -93,13 +93,9 @@ class Simulation {
   double kinetic_energy() const;
 
  private:
-  /// Pair, gravity and wall forces; with `final_kick`, each particle's second half
-  /// kick follows as soon as its force is complete (one pass instead of two).
-  /// With `then_integrate` (and final_kick), each particle block goes on with the next
-  /// step's first half kick, drift and skin check in the same pass (one pass over
-  /// the particles per step instead of two); returns whether the list must then be
-  /// rebuilt. The arithmetic is that of the two passes, so the bytes are the same.
-  bool compute_forces(bool update_history, bool final_kick, bool then_integrate = false);
+  /// Pair, gravity and wall forces, and what `pass` adds (block_finisher.hpp);
+  /// within a run, whether the list must be rebuilt after the next step's drift.
+  bool compute_forces(ForcePass pass);
   /// First half kick and drift; returns whether the neighbour list must be rebuilt.
   bool initial_integrate();
   /// The first half kick and drift of particles [begin, end); whether one of them has
@@ -120,7 +116,6 @@ class Simulation {
   std::vector<Material> materials_;
   std::vector<MaterialPair> material_pairs_;
   SimulationSettings settings_;
-  PairForceSettings pair_settings_;
   Scheduler scheduler_;
   ParticleStore store_;
   std::vector<Wall> walls_;
