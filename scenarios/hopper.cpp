@@ -4,7 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include <filesystem>
+
 #include "dilatant/engine/error.hpp"
+#include "dilatant/scenarios/lammps_data.hpp"
+#include "dilatant/scenarios/lammps_dump.hpp"
 #include "dilatant/scenarios/packing.hpp"
 
 namespace dilatant {
@@ -45,6 +49,10 @@ class Hopper : public Scenario {
     c.add_real("hopper.settle_gravity", 50.0, "m/s^2", "gravity that settles the fill with the outlet closed",
                Range::positive());
     c.add_real3("hopper.gravity", {0, 0, -9.81}, "m/s^2", "gravity during the discharge");
+    c.add_text("hopper.import", "",
+               "LIGGGHTS/LAMMPS dump to start from instead of filling (every particle free; the box and walls "
+               "come from the hopper.* keys; particles.count is ignored)");
+    c.add_text("hopper.import_data", "", "LIGGGHTS data file (atom_style granular) to start from instead of filling");
   }
 
   static HopperShape shape(const Config& c) {
@@ -57,6 +65,12 @@ class Hopper : public Scenario {
   }
 
   void check(const Config& c, const RunParameters& run) const override {
+    if (!c.text("hopper.import").empty() && !c.text("hopper.import_data").empty())
+      throw ConfigError(c.describe("hopper.import_data") + "hopper.import = '" + c.text("hopper.import") +
+                        "' is set too: start from a dump or from a data file, not both");
+    for (const char* key : {"hopper.import", "hopper.import_data"})
+      if (!c.text(key).empty() && !std::filesystem::exists(c.text(key)))
+        throw ConfigError(c.describe(key) + "no such file");
     if (c.real("hopper.outlet_width") < 5 * run.mean_diameter)
       throw ConfigError(c.describe("hopper.outlet_width") + "must be at least 5 mean diameters (" +
                         millimetres(5 * run.mean_diameter) + "), narrower outlets clog");
@@ -71,7 +85,42 @@ class Hopper : public Scenario {
                         "): use fewer particles or taller walls");
   }
 
+  // The run's box: periodic in y and z (the recycling), walls from the outlet up.
+  static void run_box(const Config& c, const RunParameters& run, ScenarioSetup& out) {
+    const HopperShape h = shape(c);
+    const double x_run = h.half_width(h.wall_height) + 2 * run.diameter_max;
+    out.domain.lo = {-x_run, 0, -c.real("hopper.fall_below")};
+    out.domain.hi = {x_run, h.depth, h.wall_height + c.real("hopper.fall_above")};
+    out.domain.periodic = {false, true, true};
+    const Real3 gr = c.real3("hopper.gravity");
+    out.gravity = {gr[0], gr[1], gr[2]};
+    out.walls = h.walls(h.wall_height);
+  }
+
+  // A state from a file (e.g. the benchmarks' cached discharge): every particle free.
+  static ScenarioSetup imported(const Config& c, const RunParameters& run) {
+    const bool data = !c.text("hopper.import_data").empty();
+    const std::string path = data ? c.text("hopper.import_data") : c.text("hopper.import");
+    const DumpFrame f = data ? read_data_file(path) : read_dump(path);
+    ScenarioSetup out;
+    run_box(c, run, out);
+    for (const DumpParticle& d : f.particles) {
+      ParticleInit p = d.particle;
+      p.mass = d.mass;
+      p.material = 0;
+      p.group = Group::free;
+      for (int a = 0; a < 3; ++a) {
+        const double x = a == 0 ? p.position.x : a == 1 ? p.position.y : p.position.z;
+        if (x < out.domain.lo_of(a) || x > out.domain.hi_of(a))
+          throw SimulationError(path + ": particle " + std::to_string(p.id) + " lies outside the hopper's box");
+      }
+      out.particles.push_back(p);
+    }
+    return out;
+  }
+
   ScenarioSetup build(const Config& c, const RunParameters& run) override {
+    if (!c.text("hopper.import").empty() || !c.text("hopper.import_data").empty()) return imported(c, run);
     const HopperShape h = shape(c);
     const double dmax = run.diameter_max;
     // Random insertion into a wedge jams near a volume fraction of 0.25: insert into
@@ -114,13 +163,7 @@ class Hopper : public Scenario {
     if (top > h.wall_height)
       throw SimulationError("hopper: the settled fill reaches " + millimetres(top) + ", above hopper.wall_height = " +
                             millimetres(h.wall_height));
-    const double x_run = h.half_width(h.wall_height) + 2 * dmax;
-    out.domain.lo = {-x_run, 0, -c.real("hopper.fall_below")};
-    out.domain.hi = {x_run, h.depth, h.wall_height + c.real("hopper.fall_above")};
-    out.domain.periodic = {false, true, true};
-    const Real3 gr = c.real3("hopper.gravity");
-    out.gravity = {gr[0], gr[1], gr[2]};
-    out.walls = h.walls(h.wall_height);
+    run_box(c, run, out);
     return out;
   }
 
