@@ -1,10 +1,11 @@
 # Benchmarks (issue 2): Google Benchmark suite, the LIGGGHTS comparison tools.
-# The settled 7400-particle bed is cached here on first use (override: $DILATANT_BENCH_CACHE).
+# The settled 7400-particle bed and the workloads' steady states are cached here on first use
+# (override: $DILATANT_BENCH_CACHE for the bed, $DILATANT_BENCH_CACHE_DIR for the workloads).
 set(DILATANT_BENCH_CACHE_DIR ${CMAKE_BINARY_DIR}/bench-cache)
 
-add_library(dilatant_bench_support STATIC bench_support.cpp)
+add_library(dilatant_bench_support STATIC bench_support.cpp workloads.cpp)
 target_include_directories(dilatant_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dilatant_bench_support PUBLIC dilatant_scenarios PRIVATE dilatant_warnings)
+target_link_libraries(dilatant_bench_support PUBLIC dilatant_scenarios dilatant_scenario_runner PRIVATE dilatant_warnings)
 target_compile_definitions(dilatant_bench_support PRIVATE DILATANT_BENCH_CACHE_DIR="${DILATANT_BENCH_CACHE_DIR}")
 
 add_executable(dilatant_bench bench_main.cpp)
@@ -12,6 +13,10 @@ target_link_libraries(dilatant_bench PRIVATE dilatant_bench_support benchmark::b
 
 add_executable(dilatant-export-bed export_bed.cpp)
 target_link_libraries(dilatant-export-bed PRIVATE dilatant_bench_support CLI11::CLI11 dilatant_warnings)
+
+# The real workloads' cached states (bench/workloads.hpp): prepare ahead, export for LIGGGHTS.
+add_executable(dilatant-bench-workload workload_tool.cpp)
+target_link_libraries(dilatant-bench-workload PRIVATE dilatant_bench_support CLI11::CLI11 dilatant_warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/CMakeLists.txt)
   add_subdirectory(analysis)

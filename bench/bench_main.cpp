@@ -1,17 +1,23 @@
 // dilatant_bench: the Google Benchmark suite of issue 2.
 //   BM_PairKernel/<law>/<scalar|simd>/threads:T  the contact kernel alone on the 7400 bed's pair list
 //   BM_NeighborBuild/7400/threads:T               cell binning + Verlet list build
-//   BM_FullStep/<N>/threads:T                     whole steps of the sheared bed (N = 7400, 44400, 1065600)
+//   BM_FullStep/<N>/threads:T                     whole steps of the sheared bed (N = 7400, 44400, 51800, 1065600)
+//   BM_Scenario/<workload>/threads:T              whole steps of a real workload in steady state (workloads.hpp):
+//                                                 shear_cell, shear_cell_gravity, chute, hopper (53,125), box_planar
 // Set-up (settling, tiling, the first force evaluation) is outside the timed loop;
 // every benchmark uses wall-clock time, since the work runs on TBB worker threads.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <map>
+#include <thread>
 #include <memory>
 #include <string>
 #include <type_traits>
 
 #include "bench_support.hpp"
+#include "workloads.hpp"
 #include "dilatant/kernels/simd.hpp"
 
 namespace {
@@ -131,6 +137,50 @@ void BM_FullStep(benchmark::State& state, FullStepCase c) {
   state.SetLabel(std::string("simd ") + simd::arch_name());
 }
 
+// ---- real workloads ------------------------------------------------------------
+
+// One workload's cached steady state (prepared on first use: see bench/README.md).
+bench::Workload& workload(const std::string& name) {
+  static std::map<std::string, bench::Workload> loaded;
+  auto it = loaded.find(name);
+  if (it == loaded.end()) {
+    const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    it = loaded.emplace(name, bench::load_or_prepare(name, threads)).first;
+  }
+  return it->second;
+}
+
+// Steps of the workload from its cached state, as the scenario executables take them
+// (the shear cells' per-step top-wall control included); set-up outside the timing.
+void BM_Scenario(benchmark::State& state, std::string name) {
+  const int threads = static_cast<int>(state.range(0));
+  bench::Workload* w = nullptr;
+  try {
+    w = &workload(name);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    for (auto _ : state) {
+    }
+    return;
+  }
+  const std::size_t heap0 = bench::heap_bytes_in_use();
+  auto sim = bench::make_workload_simulation(*w, threads);
+  const std::size_t builds0 = sim->neighbors().builds();
+  for (auto _ : state) bench::advance(*w, *sim, w->steps_per_iteration);
+  const double n = static_cast<double>(sim->particles().size());
+  const double steps = static_cast<double>(state.iterations()) * w->steps_per_iteration;
+  state.counters["particle_steps_per_second"] = Counter(steps * n, Counter::kIsRate);
+  state.counters["steps_per_second"] = Counter(steps, Counter::kIsRate);
+  state.counters["particles"] = n;
+  state.counters["contacts_per_particle"] = bench::contacts_per_particle(*sim);
+  state.counters["wall_contacts_per_particle"] = static_cast<double>(sim->wall_contact_records().size()) / n;
+  state.counters["bytes_per_particle"] =
+      (static_cast<double>(bench::heap_bytes_in_use()) - static_cast<double>(heap0)) / n;
+  state.counters["rebuilds_per_1000_steps"] =
+      1000.0 * static_cast<double>(sim->neighbors().builds() - builds0) / steps;
+  state.SetLabel(std::string("simd ") + simd::arch_name() + ", " + w->origin + " state");
+}
+
 void register_all() {
   auto threads = [](benchmark::internal::Benchmark* b) {
     b->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
@@ -143,12 +193,21 @@ void register_all() {
   // Fixed step counts, so every run (and repetition) times the same steps from the same state:
   //   7400 (the study's bed): 10 x 200 = 2000 steps, as compare_liggghts.sh runs LIGGGHTS;
   //   44400 = 2 x 3 tiles (~50k): 10 x 50 = 500 steps;
+  //   51800 = 7 x 1 tiles, the wall-free bed nearest the hopper's 53,125: 10 x 50 = 500 steps;
   //   1065600 = 12 x 12 tiles (~1M): 5 x 20 = 100 steps (about 20 s per thread count, plus set-up).
-  const FullStepCase cases[] = {{"7400", 1, 1, 200, 10}, {"44400", 2, 3, 50, 10}, {"1065600", 12, 12, 20, 5}};
+  const FullStepCase cases[] = {
+      {"7400", 1, 1, 200, 10}, {"44400", 2, 3, 50, 10}, {"51800", 7, 1, 50, 10}, {"1065600", 12, 12, 20, 5}};
   for (const FullStepCase& c : cases) {
     auto* b = benchmark::RegisterBenchmark((std::string("BM_FullStep/") + c.name).c_str(), BM_FullStep, c);
     threads(b);
     b->Iterations(c.iterations);
+  }
+  // The workloads time fixed chunks from their cached state too (7400 particles: 10 x 200
+  // steps; the hopper: 10 x 50), so every repetition times the same steps.
+  for (const std::string& name : bench::workload_names()) {
+    auto* b = benchmark::RegisterBenchmark(("BM_Scenario/" + name).c_str(), BM_Scenario, name);
+    threads(b);
+    b->Iterations(10);
   }
 }
 
@@ -160,6 +219,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::AddCustomContext("simd_arch", simd::arch_name());
   benchmark::AddCustomContext("bed_cache", bench::bed_cache_path());
+  benchmark::AddCustomContext("workload_cache", bench::workload_cache_dir());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
