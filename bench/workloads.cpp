@@ -369,9 +369,20 @@ void export_workload(const Workload& w, const std::string& data_path, const std:
   for (const Wall& wall : w.setup.walls) {
     const Vec3d o = wall.origin, a = o + wall.edge_a, b = o + wall.edge_b;
     if (wall.shape == Wall::Shape::rectangle) {
-      const Vec3d c = a + wall.edge_b;
-      facet(o, a, c);
-      facet(o, c, b);
+      // Cut into strips about as long as they are wide: LIGGGHTS 3.8's mesh set-up
+      // (SurfaceMesh edge activity, RegionNeighborList) stops on "assertion failed" for
+      // triangles much larger than a periodic box length (the hopper's 8 mm depth);
+      // coplanar strips are the same flat wall.
+      const double la = std::sqrt(dot(wall.edge_a, wall.edge_a)), lb = std::sqrt(dot(wall.edge_b, wall.edge_b));
+      const bool along_a = la >= lb;
+      const int n = std::max(1, static_cast<int>(std::lround(along_a ? la / lb : lb / la)));
+      const Vec3d step = (1.0 / n) * (along_a ? wall.edge_a : wall.edge_b), side = along_a ? wall.edge_b : wall.edge_a;
+      for (int k = 0; k < n; ++k) {
+        const Vec3d p0 = o + static_cast<double>(k) * step;
+        const Vec3d p1 = k + 1 == n ? o + (along_a ? wall.edge_a : wall.edge_b) : o + static_cast<double>(k + 1) * step;
+        facet(p0, p1, p1 + side);
+        facet(p0, p1 + side, p0 + side);
+      }
     } else if (wall.shape == Wall::Shape::triangle) {
       facet(o, a, b);
     } else {

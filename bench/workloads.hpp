@@ -61,7 +61,8 @@ void advance(Workload& w, Simulation& sim, int64_t steps);
 
 /// The state as a LIGGGHTS data file (atom_style granular: id type diameter density
 /// x y z, Velocities; ids + 1, %.17g) for read_data, and the walls as an ASCII STL
-/// (mesh/surface; rectangles as two triangles each; empty string: none written).
+/// (mesh/surface; rectangles as coplanar strips of two triangles, about as long as wide;
+/// empty string: none written).
 void export_workload(const Workload& w, const std::string& data_path, const std::string& stl_path);
 
 /// The insertion (before settling) of the box_planar bed: 7400 spheres in a
