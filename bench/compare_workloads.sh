@@ -245,8 +245,10 @@ import glob, json
 for p in glob.glob('$WORK/bench.*.json'):
     print(json.load(open(p))['context'].get('simd_arch', '?')); break" 2>/dev/null || echo '?'))"
     echo "- LIGGGHTS: $LIG_VERSION, 1 process; $REPEAT rounds, in each: LIGGGHTS, dilatant 1 thread, dilatant 2 threads (executables), then dilatant_bench"
-    echo "- box: $BOX_STEPS steps, state ${BOX_ORIGIN:-?}-settled (7400 spheres, bottom plane fixed, top plane on the bed sliding at 1 m/s in x, gravity 9.81);" \
-         "hopper: $HOPPER_STEPS steps from the cached state after filling and 0.1 s of discharge (53,125 spheres)"
+    case " $WORKLOADS " in *" box "*)
+        echo "- planar-wall box: $BOX_STEPS steps per run, state ${BOX_ORIGIN:-?}-settled (7400 spheres, bottom plane fixed, top plane on the bed sliding at 1 m/s in x, gravity 9.81)" ;; esac
+    case " $WORKLOADS " in *" hopper "*)
+        echo "- hopper: $HOPPER_STEPS steps per run from the cached state after filling and 0.1 s of discharge (53,125 spheres, gravity 9.81, recycling)" ;; esac
     echo "- both: hooke/history, Table 1 material (Y 1e9 Pa, nu 0.5, e 0.1, mu 0.4, v_char 1 m/s), no tangential damping, dt 1e-6 s, skin 1e-4 m, neighbour check every step"
     echo "- whole process: wall time of the executable (read the data file, set up, run, write its outputs) for the run's particle-steps;" \
          "engine only: LIGGGHTS's \"Loop time\", dilatant_bench BM_Scenario (10 x 200 steps box, 10 x 50 hopper, from the same state)"
