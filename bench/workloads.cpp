@@ -342,13 +342,7 @@ std::unique_ptr<Simulation> make_workload_simulation(Workload& w, int threads) {
   return sim;
 }
 
-void advance(Workload& w, Simulation& sim, int64_t steps) {
-  if (!w.scenario->controls_each_step()) return sim.run(steps);
-  for (int64_t s = 0; s < steps; ++s) {
-    sim.run(1);
-    w.scenario->after_step(sim);
-  }
-}
+void advance(Workload& w, Simulation& sim, int64_t steps) { run_steps(*w.scenario, sim, steps); }
 
 void export_workload(const Workload& w, const std::string& data_path, const std::string& stl_path) {
   std::vector<int> types;

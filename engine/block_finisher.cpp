@@ -33,7 +33,10 @@ bool BlockFinisher::operator()(std::size_t begin, std::size_t end, bool shared) 
   // This step's last half kick and the next step's first use the same force: one
   // loop, the same two additions. Then the next step's drift and skin check.
   kick<true>(p_.store, p_.kick_v, p_.kick_w, begin, end);
-  return p_.neighbors.moved_in_block(p_.store, begin, end, drift(p_.store, p_.settings.timestep, begin, end));
+  const double dt = p_.settings.timestep;
+  const double step =
+      kinematic_drift_deferred_ ? drift_free(p_.store, dt, begin, end) : drift(p_.store, dt, begin, end);
+  return p_.neighbors.moved_in_block(p_.store, begin, end, step);
 }
 
 }  // namespace dilatant

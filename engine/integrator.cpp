@@ -8,15 +8,29 @@
 
 namespace dilatant {
 
-double drift(ParticleStore& p, double dt, std::size_t begin, std::size_t end) {
+namespace {
+
+template <bool FreeOnly>
+double drift_range(ParticleStore& p, double dt, std::size_t begin, std::size_t end) {
   double* __restrict x = p.x.data();
   double* __restrict y = p.y.data();
   double* __restrict z = p.z.data();
   const double* __restrict vx = p.vx.data();
   const double* __restrict vy = p.vy.data();
   const double* __restrict vz = p.vz.data();
+  const Group* __restrict group = p.group.data();
+  if constexpr (FreeOnly) {
 #pragma GCC ivdep
-  for (std::size_t n = begin; n < end; ++n) x[n] += dt * vx[n], y[n] += dt * vy[n], z[n] += dt * vz[n];
+    for (std::size_t n = begin; n < end; ++n) {
+      const bool free = group[n] == Group::free;
+      x[n] = free ? x[n] + dt * vx[n] : x[n];
+      y[n] = free ? y[n] + dt * vy[n] : y[n];
+      z[n] = free ? z[n] + dt * vz[n] : z[n];
+    }
+  } else {
+#pragma GCC ivdep
+    for (std::size_t n = begin; n < end; ++n) x[n] += dt * vx[n], y[n] += dt * vy[n], z[n] += dt * vz[n];
+  }
   // In SIMD batches by hand: GCC 12 does not vectorise max reductions of doubles
   // without -ffast-math. |v|^2 is not finite if a velocity is not.
   using simd::Batch;
@@ -48,6 +62,16 @@ double drift(ParticleStore& p, double dt, std::size_t begin, std::size_t end) {
   }
   if (not_finite) return std::numeric_limits<double>::quiet_NaN();
   return dt * std::sqrt(v2max) * (1 + 1e-12) + 0x1p-51 * xmax;
+}
+
+}  // namespace
+
+double drift(ParticleStore& p, double dt, std::size_t begin, std::size_t end) {
+  return drift_range<false>(p, dt, begin, end);
+}
+
+double drift_free(ParticleStore& p, double dt, std::size_t begin, std::size_t end) {
+  return drift_range<true>(p, dt, begin, end);
 }
 
 }  // namespace dilatant

@@ -233,6 +233,19 @@ bool NeighborList::moved_beyond_half_skin(const ParticleStore& p, std::size_t be
   return !(largest_displacement_sq(p, begin, end) <= 0.25 * skin_ * skin_);  // (skin/2)^2
 }
 
+bool NeighborList::moved_after_block_check(const ParticleStore& p, const std::vector<std::size_t>& indices) {
+  if (x0_.size() != p.size()) return true;
+  bool moved = false;
+  for (std::size_t a : indices) {
+    const double dx = p.x[a] - x0_[a], dy = p.y[a] - y0_[a], dz = p.z[a] - z0_[a];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    moved |= !(d2 <= 0.25 * skin_ * skin_);  // NaN: moved
+    double& bound = block_bound_[a / check_block];
+    bound = std::max(bound, std::sqrt(d2) * (1 + 1e-12));  // NaN leaves it: moved is set
+  }
+  return moved;
+}
+
 double NeighborList::largest_displacement_sq(const ParticleStore& p, std::size_t begin, std::size_t end) const {
   double largest = 0;
   bool nan = false;

@@ -69,7 +69,9 @@ void Simulation::update_kick_factors() {
   const double dtf = 0.5 * settings_.timestep;
   kick_v_.resize(store_.size());
   kick_w_.resize(store_.size());
+  kinematic_.clear();
   for (std::size_t n = 0; n < store_.size(); ++n) {
+    if (!store_.is_free(n)) kinematic_.push_back(n);
     const bool free = store_.is_free(n);
     const double m = store_.mass[n], r = store_.radius[n];
     kick_v_[n] = free ? dtf / m : 0.0;
@@ -134,10 +136,10 @@ void Simulation::rebuild(bool reorder) {
   wall_contacts_.build(walls_, store_, grid_, settings_.skin, reorder ? &order : nullptr);
 }
 
-bool Simulation::compute_forces(ForcePass pass) {
+bool Simulation::compute_forces(ForcePass pass, bool kinematic_drift_deferred) {
   const BlockFinisher finish({store_, neighbors_, pairs_, walls_, wall_contacts_, settings_, settings_.gravity,
                               kick_v_.data(), kick_w_.data()},
-                             pass);
+                             pass, kinematic_drift_deferred);
   auto block = [&](std::size_t b, bool shared) {
     return finish(b * l1_block, std::min(store_.size(), (b + 1) * l1_block), shared);
   };
@@ -202,10 +204,11 @@ bool Simulation::initial_integrate() {
   return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
 }
 
-void Simulation::run(int64_t steps) {
+void Simulation::run(int64_t steps, KinematicControl* control) {
   setup();
   // Within a run, a step's last pass also does the next step's first
   // (ForcePass::within_run); the last step of the run ends at the step boundary.
+  // With a control, the kinematic particles drift after it instead.
   bool integrated = false, moved = false;
   for (int64_t s = 0; s < steps; ++s) {
     if (!integrated) moved = initial_integrate();
@@ -217,11 +220,22 @@ void Simulation::run(int64_t steps) {
       wall_contacts_.refresh_if_moved(walls_, store_, grid_);
     }
     integrated = s + 1 < steps;
-    moved = compute_forces(integrated ? ForcePass::within_run : ForcePass::last_step);
+    moved = compute_forces(integrated ? ForcePass::within_run : ForcePass::last_step, control != nullptr);
     ++step_;
     time_ += settings_.timestep;
+    if (control) {
+      control->after_forces(*this);
+      if (integrated) moved |= drift_kinematic();
+    }
     if (settings_.health_check_every > 0 && step_ % settings_.health_check_every == 0) check_health("step");
   }
+}
+
+bool Simulation::drift_kinematic() {
+  const double dt = settings_.timestep;
+  ParticleStore& p = store_;
+  for (std::size_t n : kinematic_) p.x[n] += dt * p.vx[n], p.y[n] += dt * p.vy[n], p.z[n] += dt * p.vz[n];
+  return neighbors_.moved_after_block_check(store_, kinematic_);
 }
 
 // The first index in [0, n) for which bad(i) holds, or n; scanned in parallel chunks.

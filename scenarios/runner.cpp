@@ -188,13 +188,7 @@ void Run::checkpoint() {
   last_checkpoint_ = step;
 }
 
-void Run::advance(int64_t steps) {
-  if (!scenario_.controls_each_step()) return sim_->run(steps);
-  for (int64_t s = 0; s < steps; ++s) {
-    sim_->run(1);
-    scenario_.after_step(*sim_);
-  }
-}
+void Run::advance(int64_t steps) { run_steps(scenario_, *sim_, steps); }
 
 int Run::execute() {
   // From here on a stop request ends the run at the next frame, with a checkpoint.

@@ -40,7 +40,10 @@ class BlockFinisher {
     const double* kick_v;  // per particle: dt/2m (0: kinematic)
     const double* kick_w;  // per particle: dt/2I (0: kinematic)
   };
-  BlockFinisher(const Parts& parts, ForcePass pass) : p_(parts), pass_(pass) {}
+  /// With `kinematic_drift_deferred` (within_run only) the kinematic particles do not
+  /// drift here: a KinematicControl sets their velocities after the pass first.
+  BlockFinisher(const Parts& parts, ForcePass pass, bool kinematic_drift_deferred = false)
+      : p_(parts), pass_(pass), kinematic_drift_deferred_(kinematic_drift_deferred) {}
 
   /// Finishes particles [begin, end); `shared`: other tasks read the block, so some
   /// of its particles may receive forces from earlier tasks. Returns whether the
@@ -52,6 +55,7 @@ class BlockFinisher {
 
   Parts p_;
   ForcePass pass_;
+  bool kinematic_drift_deferred_;
 };
 
 }  // namespace dilatant

@@ -64,5 +64,7 @@ inline void add_gravity(ParticleStore& p, const Vec3d& g, std::size_t begin, std
 // largest coordinate); NaN if a velocity is not finite. The bound is a second loop
 // over the block, still in L1.
 double drift(ParticleStore& p, double dt, std::size_t begin, std::size_t end);
+/// The same for the free particles of [begin, end) only; the kinematic ones stay.
+double drift_free(ParticleStore& p, double dt, std::size_t begin, std::size_t end);
 
 }  // namespace dilatant

@@ -32,6 +32,11 @@ class NeighborList {
   /// True when a particle in [begin, end) has moved more than skin/2 since the
   /// last build (or the list was never built for these particles).
   bool moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const;
+  /// For particles drifted after their block's moved_in_block (the kinematic ones
+  /// under a KinematicControl): whether one of `indices` has moved beyond half the
+  /// skin, measured, and their blocks' bounds raised to cover them, so that later
+  /// checks of those blocks stay exact.
+  bool moved_after_block_check(const ParticleStore& p, const std::vector<std::size_t>& indices);
 
   /// Particles per block of moved_in_block's bound.
   static constexpr std::size_t check_block = 128;

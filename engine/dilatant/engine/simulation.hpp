@@ -15,6 +15,7 @@
 #include "dilatant/engine/cell_grid.hpp"
 #include "dilatant/engine/contact_model.hpp"
 #include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/kinematic_control.hpp"
 #include "dilatant/engine/force_settings.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/pair_contacts.hpp"
@@ -56,8 +57,9 @@ class Simulation {
   std::size_t add_wall(const Wall& w);
 
   /// Advances `steps` steps; the first call also computes the initial forces
-  /// (without advancing tangential histories, as a new LIGGGHTS run does).
-  void run(int64_t steps);
+  /// (without advancing tangential histories, as a new LIGGGHTS run does). A
+  /// `control` is applied after every step's forces (kinematic_control.hpp).
+  void run(int64_t steps, KinematicControl* control = nullptr);
   /// Computes the initial forces if not yet done; called by run().
   void setup();
   /// Writes everything an exact continuation needs (particles in their current
@@ -95,7 +97,10 @@ class Simulation {
  private:
   /// Pair, gravity and wall forces, and what `pass` adds (block_finisher.hpp);
   /// within a run, whether the list must be rebuilt after the next step's drift.
-  bool compute_forces(ForcePass pass);
+  /// With `kinematic_drift_deferred`, the kinematic particles wait for drift_kinematic.
+  bool compute_forces(ForcePass pass, bool kinematic_drift_deferred = false);
+  /// The drift of the kinematic particles alone; whether one moved beyond half the skin.
+  bool drift_kinematic();
   /// First half kick and drift; returns whether the neighbour list must be rebuilt.
   bool initial_integrate();
   /// The first half kick and drift of particles [begin, end); whether one of them has
@@ -125,6 +130,7 @@ class Simulation {
   WallContacts wall_contacts_;
   std::vector<int64_t> index_of_id_;
   AlignedVector<double> kick_v_, kick_w_;  // per particle, in store order
+  std::vector<std::size_t> kinematic_;     // indices of the kinematic particles
   bool set_up_ = false;
   int64_t step_ = 0;
   double time_ = 0;

@@ -37,6 +37,9 @@ class Scenario {
   virtual void start(Simulation&, const Config&) {}
   /// True when after_step must run after every step (a controlled wall).
   virtual bool controls_each_step() const { return false; }
+  /// After each step's forces: may read forces and kinematic particles and set
+  /// kinematic velocities only (the free particles have begun the next step; see
+  /// engine/dilatant/engine/kinematic_control.hpp).
   virtual void after_step(Simulation&) {}
   virtual std::vector<std::string> series_columns() const = 0;
   /// One time-series row (averages since the last row where the scenario keeps them).
@@ -47,5 +50,16 @@ class Scenario {
   /// At the end of the run (e.g. export a dump into the output directory).
   virtual void finish(const Simulation&, const Config&, const std::string& /*out_dir*/) {}
 };
+
+/// Runs `steps` steps with the scenario's per-step control, if it has one, in one
+/// Simulation::run call (one pass over the particles per step).
+inline void run_steps(Scenario& scenario, Simulation& sim, int64_t steps) {
+  struct Control final : KinematicControl {
+    explicit Control(Scenario& s) : scenario(s) {}
+    void after_forces(Simulation& sim) override { scenario.after_step(sim); }
+    Scenario& scenario;
+  } control(scenario);
+  sim.run(steps, scenario.controls_each_step() ? &control : nullptr);
+}
 
 }  // namespace dilatant
