@@ -11,6 +11,14 @@
 // batch passed through memory, which costs more than the arithmetic.
 #define DILATANT_KERNEL inline __attribute__((always_inline))
 
+// AVX2 without AVX-512 (x86-64-v3) loads gathered lanes one by one: vgatherdpd is
+// microcoded on Zen 2 (about 9 cycles for 4 doubles, and it stalls the decoder meanwhile)
+// and slow on Intel parts with the Gather Data Sampling microcode. Define this to 1 to
+// measure the instruction again on another machine (bench/results/2026-12-16-isa-*.md).
+#ifndef DILATANT_AVX2_HW_GATHER
+#define DILATANT_AVX2_HW_GATHER 0
+#endif
+
 namespace dilatant::simd {
 
 using Batch = xsimd::batch<double>;
@@ -32,6 +40,38 @@ inline Batch nearest(const Batch& x) { return xsimd::nearbyint(x); }
 inline Batch max(const Batch& a, const Batch& b) { return xsimd::select(a > b, a, b); }
 inline Batch select(const Mask& m, const Batch& a, const Batch& b) { return xsimd::select(m, a, b); }
 inline bool any(const Mask& m) { return xsimd::any(m); }
+
+namespace detail {
+// Lane orders for compress_store without vpcompress (AVX2): for each mask, the set
+// lanes first, in order. compress4: doubles as pairs of 32-bit halves (vpermps);
+// compress8: one byte per 32-bit lane.
+struct Compress4Table {
+  alignas(32) int32_t halves[16][8];
+  constexpr Compress4Table() : halves() {
+    for (unsigned m = 0; m < 16; ++m) {
+      unsigned n = 0;
+      for (unsigned l = 0; l < 4; ++l)
+        if ((m >> l) & 1u) {
+          halves[m][2 * n] = static_cast<int32_t>(2 * l);
+          halves[m][2 * n + 1] = static_cast<int32_t>(2 * l + 1);
+          ++n;
+        }
+    }
+  }
+};
+struct Compress8Table {
+  uint64_t lanes[256];
+  constexpr Compress8Table() : lanes() {
+    for (unsigned m = 0; m < 256; ++m) {
+      unsigned n = 0;
+      for (unsigned l = 0; l < 8; ++l)
+        if ((m >> l) & 1u) lanes[m] |= static_cast<uint64_t>(l) << (8 * n++);
+    }
+  }
+};
+inline constexpr Compress4Table compress4_table{};
+inline constexpr Compress8Table compress8_table{};
+}  // namespace detail
 
 /// Lane access for kernels: loads, stores and index gathers/scatters, with int32
 /// particle and slot indices (half the bytes of int64 in the pair list).
@@ -56,12 +96,18 @@ template <> struct Lanes<Batch> {
   static Batch load(const double* p) { return Batch::load_unaligned(p); }
   static void store(double* p, const Batch& v) { v.store_unaligned(p); }
   // xsimd 8.1's Batch::gather never reaches its own AVX2/AVX-512 overloads for
-  // doubles (it falls back to lane-by-lane inserts), so the instructions are called here.
+  // doubles (it falls back to lane-by-lane inserts), so the instructions are called
+  // here: vgatherdpd on AVX-512; on AVX2 four loads and two inserts (see
+  // DILATANT_AVX2_HW_GATHER above).
   static Batch gather(const double* base, const int32_t* index) {
 #if defined(__AVX512F__)
     return _mm512_i32gather_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), base, 8);
-#elif defined(__AVX2__)
+#elif defined(__AVX2__) && DILATANT_AVX2_HW_GATHER
     return _mm256_i32gather_pd(base, _mm_loadu_si128(reinterpret_cast<const __m128i*>(index)), 8);
+#elif defined(__AVX__)
+    const __m128d lo = _mm_loadh_pd(_mm_load_sd(base + index[0]), base + index[1]);
+    const __m128d hi = _mm_loadh_pd(_mm_load_sd(base + index[2]), base + index[3]);
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(lo), hi, 1);
 #else
     alignas(64) double v[width];
     for (std::size_t l = 0; l < width; ++l) v[l] = base[index[l]];
@@ -115,6 +161,10 @@ template <> struct Lanes<Batch> {
 #if defined(__AVX512F__)
     _mm512_storeu_pd(out, _mm512_maskz_compress_pd(static_cast<__mmask8>(mask), v));
     return static_cast<unsigned>(__builtin_popcount(mask));
+#elif defined(__AVX2__)
+    const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i*>(detail::compress4_table.halves[mask]));
+    _mm256_storeu_pd(out, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), order)));
+    return static_cast<unsigned>(__builtin_popcount(mask));
 #else
     alignas(64) double tmp[width];
     v.store_aligned(tmp);
@@ -136,12 +186,19 @@ template <> struct Lanes<Batch> {
 };
 
 /// Appends in[l] for the set bits l of `mask` (l < 8) to out, in lane order, and
-/// returns their number. Writes all 8 entries of out (the ones past the count are
-/// overwritten by the next call), so out needs room for 8.
+/// returns their number. Reads all 8 entries of in and writes all 8 of out (the ones
+/// past the count are overwritten by the next call), so out needs room for 8.
+/// AVX-512: vpcompressd; AVX2: a permute from a table, with no branch per lane.
 inline unsigned compress_store8(int32_t* out, const int32_t* in, unsigned mask) {
 #if defined(__AVX512F__) && defined(__AVX512VL__)
   const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in));
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_maskz_compress_epi32(static_cast<__mmask8>(mask), v));
+  return static_cast<unsigned>(__builtin_popcount(mask));
+#elif defined(__AVX2__)
+  const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in));
+  const __m256i order =
+      _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&detail::compress8_table.lanes[mask])));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_permutevar8x32_epi32(v, order));
   return static_cast<unsigned>(__builtin_popcount(mask));
 #else
   unsigned n = 0;
