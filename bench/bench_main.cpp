@@ -59,7 +59,7 @@ void BM_PairKernel(benchmark::State& state) {
   Scheduler sched(threads);
 
   for (auto _ : state) {
-    pc.compute(nl, p, box, fs, true, true, sched);
+    pc.compute(nl, sim->force_tasks(), p, box, fs, true, true, sched);
     benchmark::ClobberMemory();
   }
   const double n = static_cast<double>(p.size()), it = static_cast<double>(state.iterations());
@@ -85,9 +85,11 @@ void BM_NeighborBuild(benchmark::State& state) {
   Scheduler sched(threads);
   CellGrid grid;
   NeighborList nl;
-  for (auto _ : state) {
+  ForceTaskPlan plan;
+  for (auto _ : state) {  // as Simulation::rebuild builds them
     grid.bin(p, sim->domain(), cell);
     nl.build(p, sim->domain(), grid, sim->settings().skin, sched);
+    plan.build(nl, sched);
     benchmark::ClobberMemory();
   }
   const double n = static_cast<double>(p.size()), it = static_cast<double>(state.iterations());

@@ -1,5 +1,6 @@
 add_library(dilatant_engine STATIC
   cell_grid.cpp
+  force_task_plan.cpp
   neighbor_list.cpp
   pair_contacts.cpp
   particle_store.cpp

@@ -7,9 +7,9 @@ namespace dilatant {
 void BlockFinisher::add_remote_pair_forces(std::size_t begin, std::size_t end) const {
   ParticleStore& s = p_.store;
   for (std::size_t n = begin; n < end; ++n) {
-    if (!p_.pairs.receives_remote_as_j(p_.neighbors, n)) continue;
+    if (!p_.tasks.receives_remote_as_j(p_.neighbors, n)) continue;
     Vec3d f = s.force(n), t = s.torque(n);
-    p_.pairs.add_remote_as_j(p_.neighbors, n, f, t);
+    p_.pairs.add_remote_as_j(p_.neighbors, p_.tasks, n, f, t);
     s.fx[n] = f.x, s.fy[n] = f.y, s.fz[n] = f.z;
     s.tx[n] = t.x, s.ty[n] = t.y, s.tz[n] = t.z;
   }

@@ -11,8 +11,8 @@ namespace dilatant {
 
 void NeighborList::build(const ParticleStore& p, const Domain& domain, const CellGrid& grid, double skin,
                          Scheduler& s) {
-  previous_j.swap(j);
-  previous_row_start.swap(row_start);
+  previous_j_.swap(j_);
+  previous_row_start_.swap(row_start_);
   const std::size_t n = p.size();
   const std::size_t chunks = (n + chunk - 1) / chunk;
   std::vector<std::vector<int32_t>>& chunk_j = scratch_.rows;
@@ -101,62 +101,34 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
     }
   });
 
-  row_start.assign(n + 1, 0);
-  for (std::size_t a = 0; a < n; ++a) row_start[a + 1] = row_start[a] + count[a + 1];
-  const std::size_t pairs = static_cast<std::size_t>(row_start[n]);
-  i.resize(pairs);
-  j.resize(pairs);
+  row_start_.assign(n + 1, 0);
+  for (std::size_t a = 0; a < n; ++a) row_start_[a + 1] = row_start_[a] + count[a + 1];
+  const std::size_t pairs = static_cast<std::size_t>(row_start_[n]);
+  i_.resize(pairs);
+  j_.resize(pairs);
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
     const std::vector<int32_t>& src = chunk_j[begin / chunk];
-    std::size_t k = static_cast<std::size_t>(row_start[begin]);
-    std::copy(src.begin(), src.end(), j.begin() + static_cast<std::ptrdiff_t>(k));
+    std::size_t k = static_cast<std::size_t>(row_start_[begin]);
+    std::copy(src.begin(), src.end(), j_.begin() + static_cast<std::ptrdiff_t>(k));
     for (std::size_t a = begin; a < end; ++a)
-      for (int64_t m = row_start[a]; m < row_start[a + 1]; ++m) i[static_cast<std::size_t>(m)] = static_cast<int32_t>(a);
+      for (int64_t m = row_start_[a]; m < row_start_[a + 1]; ++m) i_[static_cast<std::size_t>(m)] = static_cast<int32_t>(a);
   });
 
   // Transpose: for each particle, its pairs as j, in increasing pair order. One
   // serial counting pass and one filling pass in slot order, which leaves every
   // column sorted: integer atomics in parallel cost more here, even on one thread,
   // and bounce cache lines between threads.
-  column_start.assign(n + 1, 0);
-  for (std::size_t k = 0; k < pairs; ++k) ++column_start[static_cast<std::size_t>(j[k]) + 1];
-  for (std::size_t a = 0; a < n; ++a) column_start[a + 1] += column_start[a];
-  column_slots.resize(pairs);
-  column_of_slot.resize(pairs);
-  std::vector<int64_t> fill(column_start.begin(), column_start.end() - 1);
+  column_start_.assign(n + 1, 0);
+  for (std::size_t k = 0; k < pairs; ++k) ++column_start_[static_cast<std::size_t>(j_[k]) + 1];
+  for (std::size_t a = 0; a < n; ++a) column_start_[a + 1] += column_start_[a];
+  column_slots_.resize(pairs);
+  column_of_slot_.resize(pairs);
+  std::vector<int64_t> fill(column_start_.begin(), column_start_.end() - 1);
   for (std::size_t k = 0; k < pairs; ++k) {
-    const int64_t m = fill[static_cast<std::size_t>(j[k])]++;
-    column_slots[static_cast<std::size_t>(m)] = static_cast<int32_t>(k);
-    column_of_slot[k] = static_cast<int32_t>(m);
+    const int64_t m = fill[static_cast<std::size_t>(j_[k])]++;
+    column_slots_[static_cast<std::size_t>(m)] = static_cast<int32_t>(k);
+    column_of_slot_[k] = static_cast<int32_t>(m);
   }
-
-  // Tasks of whole rows, cut where the running slot count passes t * pairs / tasks.
-  const std::size_t tasks =
-      std::max<std::size_t>(1, (pairs + task_slots * task_multiple - 1) / (task_slots * task_multiple)) * task_multiple;
-  // At most `tasks` of them: the particles after the last pair (often a kinematic
-  // wall's, which have no pairs among themselves) join the last task rather than make
-  // a task without pairs, which would leave one thread of two a task short.
-  task_start.assign(1, 0);
-  for (std::size_t a = 0; a < n && task_start.size() < tasks; ++a) {
-    const auto cut = static_cast<int64_t>(pairs * task_start.size() / tasks);
-    if (row_start[a + 1] >= cut && row_start[a + 1] > row_start[task_start.back()] && a + 1 < n)
-      task_start.push_back(a + 1);
-  }
-  task_start.push_back(n);
-
-  // Columns are in slot order, i.e. by increasing i: the pairs whose i lies in an
-  // earlier task than n come first.
-  column_remote_end.resize(n);
-  s.for_chunks(task_start.size() - 1, 1, [&](std::size_t t, std::size_t) {
-    const int64_t first_slot = row_start[task_start[t]];
-    for (std::size_t a = task_start[t]; a < task_start[t + 1]; ++a) {
-      int64_t m = column_start[a];
-      while (m < column_start[a + 1] && column_slots[static_cast<std::size_t>(m)] < first_slot) ++m;
-      column_remote_end[a] = m;
-    }
-  });
-
-  mark_shared_blocks(s);
 
   x0_.resize(n), y0_.resize(n), z0_.resize(n);
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
@@ -165,51 +137,6 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   block_bound_.assign((n + check_block - 1) / check_block, 0.0);
   skin_ = skin;
   ++builds_;
-}
-
-void NeighborList::mark_shared_blocks(Scheduler& s) {
-  const std::size_t n = column_remote_end.size();
-  const std::size_t blocks = (n + check_block - 1) / check_block;
-  const std::size_t tasks = task_start.size() - 1;
-  auto task_of = [&](std::size_t a) {
-    return static_cast<int32_t>(std::upper_bound(task_start.begin(), task_start.end(), a) - task_start.begin() - 1);
-  };
-  // Per block, the tasks that read it, ascending: the tasks of its particles, and
-  // the tasks of the i of each pair where one of them is a remote j.
-  std::vector<std::vector<int32_t>> readers(blocks);
-  s.for_chunks(blocks, 64, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t b = begin; b < end; ++b) {
-      const std::size_t first = b * check_block, last = std::min(n, first + check_block);
-      std::vector<int32_t>& r = readers[b];
-      r.clear();
-      for (auto t = static_cast<std::size_t>(task_of(first)); t < tasks && task_start[t] < last; ++t)
-        r.push_back(static_cast<int32_t>(t));  // more than one if it straddles tasks
-      for (std::size_t a = first; a < last; ++a)
-        for (int64_t m = column_start[a]; m < column_remote_end[a]; ++m) {
-          const auto slot = static_cast<std::size_t>(column_slots[static_cast<std::size_t>(m)]);
-          r.push_back(task_of(static_cast<std::size_t>(i[slot])));
-        }
-      std::sort(r.begin(), r.end());
-      r.erase(std::unique(r.begin(), r.end()), r.end());
-    }
-  });
-  block_shared.assign(blocks, 0);
-  shared_blocks.clear();
-  shared_readers.clear();
-  task_shared_start.assign(tasks + 1, 0);
-  for (std::size_t b = 0; b < blocks; ++b) {
-    if (readers[b].size() < 2) continue;
-    block_shared[b] = 1;
-    shared_blocks.push_back(b);
-    shared_readers.push_back(static_cast<int32_t>(readers[b].size()));
-    for (int32_t t : readers[b]) ++task_shared_start[static_cast<std::size_t>(t) + 1];
-  }
-  for (std::size_t t = 0; t < tasks; ++t) task_shared_start[t + 1] += task_shared_start[t];
-  task_shared.resize(task_shared_start[tasks]);
-  std::vector<std::size_t> fill(task_shared_start.begin(), task_shared_start.end() - 1);
-  for (std::size_t q = 0; q < shared_blocks.size(); ++q)
-    for (int32_t t : readers[shared_blocks[q]])
-      task_shared[fill[static_cast<std::size_t>(t)]++] = static_cast<int32_t>(q);
 }
 
 bool NeighborList::moved_in_block(const ParticleStore& p, std::size_t begin, std::size_t end, double step) {
@@ -250,17 +177,15 @@ double NeighborList::largest_displacement_sq(const ParticleStore& p, std::size_t
 namespace dilatant {
 
 void NeighborList::save(BinaryWriter& w) const {
-  w.array(i), w.array(j), w.array(row_start), w.array(column_start), w.array(column_slots), w.array(column_of_slot), w.array(column_remote_end), w.array(task_start);
+  w.array(i_), w.array(j_), w.array(row_start_), w.array(column_start_), w.array(column_slots_), w.array(column_of_slot_);
   w.array(x0_), w.array(y0_), w.array(z0_);
   w.value(skin_), w.value(builds_);
 }
 
 void NeighborList::load(BinaryReader& r) {
-  r.array(i), r.array(j), r.array(row_start), r.array(column_start), r.array(column_slots), r.array(column_of_slot), r.array(column_remote_end), r.array(task_start);
+  r.array(i_), r.array(j_), r.array(row_start_), r.array(column_start_), r.array(column_slots_), r.array(column_of_slot_);
   r.array(x0_), r.array(y0_), r.array(z0_);
   r.value(skin_), r.value(builds_);
-  Scheduler serial(1);
-  mark_shared_blocks(serial);
   // Not stored: unknown until measured, so the first check of each block measures.
   block_bound_.assign((x0_.size() + check_block - 1) / check_block, std::numeric_limits<double>::infinity());
 }

@@ -15,7 +15,7 @@ CarriedHistories PairContacts::touching_histories(const NeighborList& nl, const 
     std::vector<CarriedHistory>& out = parts[begin / chunk];
     for (std::size_t k = begin; k < end; ++k) {
       if (!touching(k) && !(keep_separated && (shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0))) continue;
-      CarriedHistory h{p.id[static_cast<std::size_t>(nl.i[k])], p.id[static_cast<std::size_t>(nl.j[k])], shear(k), {}};
+      CarriedHistory h{p.id[static_cast<std::size_t>(nl.i()[k])], p.id[static_cast<std::size_t>(nl.j()[k])], shear(k), {}};
       for (int q = 0; q < max_pair_constants; ++q) {
         const AlignedVector<double>& c = constants_[static_cast<std::size_t>(q)];
         h.constants[q] = c.empty() ? 0.0 : c[k];  // a law uses the first constant_count
@@ -77,8 +77,8 @@ void size_for_slots(V& v, std::size_t n) {
 
 void PairContacts::set_law_constants(std::size_t k, const NeighborList& nl, const ParticleStore& p,
                                      const ForceSettings& s) {
-  const auto a = static_cast<std::size_t>(nl.i[k]);
-  const auto b = static_cast<std::size_t>(nl.j[k]);
+  const auto a = static_cast<std::size_t>(nl.i()[k]);
+  const auto b = static_cast<std::size_t>(nl.j()[k]);
   const MaterialPair& m = materials_[static_cast<std::size_t>(p.material[a] * material_count_ + p.material[b])];
   const double reff = p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
   with_contact_law(s.model, [&](auto law) {
@@ -113,20 +113,21 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
   const int constant_count = size_state(nl.pair_count(), s);
   const PairParticleView pv = particle_view(p);
   const bool keep_separated = s.contact.history == HistoryMode::keep_until_rebuild;
-  const std::size_t particles = nl.row_start.size() - 1;
-  sched.for_chunks(particles, NeighborList::chunk, [&](std::size_t begin, std::size_t end) {
+  const int32_t *i = nl.i(), *j = nl.j(), *previous_j = nl.previous_j();
+  sched.for_chunks(nl.particle_count(), NeighborList::chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t a = begin; a < end; ++a) {
-      auto old = static_cast<std::size_t>(nl.previous_row_start[a]);
-      const auto old_end = static_cast<std::size_t>(nl.previous_row_start[a + 1]);
-      for (auto k = static_cast<std::size_t>(nl.row_start[a]); k < static_cast<std::size_t>(nl.row_start[a + 1]); ++k) {
+      std::size_t old = nl.previous_row_begin(a);
+      const std::size_t old_end = nl.previous_row_end(a);
+      const std::size_t row_end = nl.row_end(a);
+      for (std::size_t k = nl.row_begin(a); k < row_end; ++k) {
         clear_slot(k, nl, p, constant_count);
-        while (old < old_end && nl.previous_j[old] < nl.j[k]) ++old;
-        if (old == old_end || nl.previous_j[old] != nl.j[k]) continue;  // a new pair
+        while (old < old_end && previous_j[old] < j[k]) ++old;
+        if (old == old_end || previous_j[old] != j[k]) continue;  // a new pair
         // What touching_histories would carry, restored as adopt restores it.
         const bool carried =
             old_flag[old] != 0 ||
             (keep_separated && (old_shear_x[old] != 0 || old_shear_y[old] != 0 || old_shear_z[old] != 0));
-        if (!carried || (keep_separated && !detail::overlaps(pv, box, nl.i.data(), nl.j.data(), k))) continue;
+        if (!carried || (keep_separated && !detail::overlaps(pv, box, i, j, k))) continue;
         shear_x_[k] = old_shear_x[old], shear_y_[k] = old_shear_y[old], shear_z_[k] = old_shear_z[old];
         for (int q = 0; q < constant_count; ++q) constants_[q][k] = old_constants[q][old];
         flag_[k] = 1;
@@ -145,11 +146,11 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
   });
 
   // Restore histories and touch flags. Each carried pair lands in its own slot.
+  const int32_t *i = nl.i(), *j = nl.j();
   auto find_in_row = [&](std::size_t a, int32_t b) -> int64_t {
-    const auto first = nl.j.begin() + nl.row_start[a];
-    const auto last = nl.j.begin() + nl.row_start[a + 1];
-    const auto it = std::lower_bound(first, last, b);
-    return (it != last && *it == b) ? static_cast<int64_t>(it - nl.j.begin()) : -1;
+    const int32_t* last = j + nl.row_end(a);
+    const int32_t* it = std::lower_bound(j + nl.row_begin(a), last, b);
+    return (it != last && *it == b) ? static_cast<int64_t>(it - j) : -1;
   };
   const PairParticleView pv = particle_view(p);
   const bool only_overlapping = s.contact.history == HistoryMode::keep_until_rebuild;
@@ -163,7 +164,7 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
       if (k < 0) continue;  // cannot happen for a touching pair: it lies within the skin
       const auto kk = static_cast<std::size_t>(k);
       // The same overlap test as find_touching's.
-      if (only_overlapping && !detail::overlaps(pv, box, nl.i.data(), nl.j.data(), kk)) continue;
+      if (only_overlapping && !detail::overlaps(pv, box, i, j, kk)) continue;
       const double sign = same_order ? 1.0 : -1.0;
       shear_x_[kk] = sign * h.shear.x;
       shear_y_[kk] = sign * h.shear.y;
@@ -174,8 +175,8 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
   });
 }
 
-void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box,
-                           const ForceSettings& s, bool update_history, bool record_forces,
+void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, ParticleStore& p,
+                           const MinimumImage& box, const ForceSettings& s, bool update_history, bool record_forces,
                            Scheduler& sched, const std::function<void(std::size_t task)>& task_done) {
   const PairParticleView pv = particle_view(p);
   PairStateView sv{};
@@ -184,29 +185,29 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
   sv.uniform_friction = materials_.empty() ? 0.0 : materials_.front().friction;
   sv.shear_x = shear_x_.data(), sv.shear_y = shear_y_.data(), sv.shear_z = shear_z_.data();
   const bool zero_separated = s.contact.history == HistoryMode::zero_on_separation;
-  const std::size_t tasks = nl.task_start.size() - 1;
+  const std::size_t tasks = plan.task_count();
+  const int32_t *li = nl.i(), *lj = nl.j(), *column_of_slot = nl.column_of_slot();
   std::vector<int64_t> too_deep(tasks, -1);
 
   with_contact_law(s.model, [&](auto law) {
     using Law = decltype(law);
     sched.for_chunks(tasks, 1, [&](std::size_t task, std::size_t) {
-      const std::size_t pa = nl.task_start[task], pb = nl.task_start[task + 1];
-      const auto sa = static_cast<std::size_t>(nl.row_start[pa]);
-      const auto sb = static_cast<std::size_t>(nl.row_start[pb]);
+      const std::size_t pa = plan.task_begin(task), pb = plan.task_end(task);
+      const std::size_t sa = nl.row_begin(pa), sb = nl.row_begin(pb);
       thread_local TaskScratch w;
       w.reserve(sb - sa + 8, pb - pa);  // + 8: find_touching writes whole groups of 8
       const TouchingList t{w.slot.data(), w.i.data(),   w.j.data(),  w.dx.data(),
                            w.dy.data(),   w.dz.data(),  w.rsq.data(), w.ri.data(), w.rj.data()};
       std::size_t separated = 0, started = 0;
       const std::size_t count =
-          s.use_simd ? find_touching<true>(pv, box, nl.i.data(), nl.j.data(), sa, sb, flag_.data(), t,
-                                           w.separated.data(), separated, w.started.data(), started)
-                     : find_touching<false>(pv, box, nl.i.data(), nl.j.data(), sa, sb, flag_.data(), t,
-                                            w.separated.data(), separated, w.started.data(), started);
+          s.use_simd ? find_touching<true>(pv, box, li, lj, sa, sb, flag_.data(), t, w.separated.data(), separated,
+                                           w.started.data(), started)
+                     : find_touching<false>(pv, box, li, lj, sa, sb, flag_.data(), t, w.separated.data(), separated,
+                                            w.started.data(), started);
       for (std::size_t q = 0; q < started; ++q) set_law_constants(static_cast<std::size_t>(w.started[q]), nl, p, s);
       for (std::size_t q = 0; q < separated; ++q) {
         const auto k = static_cast<std::size_t>(w.separated[q]);
-        j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = JSide{};
+        j_side_[static_cast<std::size_t>(column_of_slot[k])] = JSide{};
         if (zero_separated && update_history) shear_x_[k] = shear_y_[k] = shear_z_[k] = 0;
       }
       // Sums onto this task's particles, in contact (slot) order: i's own row comes
@@ -232,7 +233,7 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
               sj[0] -= fx, sj[1] -= fy, sj[2] -= fz;
               sj[3] += b.f[B::tjx][q], sj[4] += b.f[B::tjy][q], sj[5] += b.f[B::tjz][q];
             } else {
-              j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {
+              j_side_[static_cast<std::size_t>(column_of_slot[k])] = {
                   {-fx, -fy, -fz}, {b.f[B::tjx][q], b.f[B::tjy][q], b.f[B::tjz][q]}};
             }
           }

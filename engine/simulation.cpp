@@ -102,7 +102,7 @@ void Simulation::setup() {
 void Simulation::rebuild(bool reorder) {
   // Pair state is carried by merging each particle's old and new rows when no
   // particle changes its index, and by particle id across a reorder.
-  const bool same_indices = !reorder && neighbors_.row_start.size() == store_.size() + 1 &&
+  const bool same_indices = !reorder && neighbors_.builds() > 0 && neighbors_.particle_count() == store_.size() &&
                             pairs_.size() == neighbors_.pair_count();
   const CarriedHistories carried =
       same_indices ? CarriedHistories{}
@@ -127,6 +127,7 @@ void Simulation::rebuild(bool reorder) {
     grid_.bin(store_, domain_, cell);
   }
   neighbors_.build(store_, domain_, grid_, settings_.skin, scheduler_);
+  force_tasks_.build(neighbors_, scheduler_);
   if (same_indices)
     pairs_.adopt_same_indices(neighbors_, store_, domain_.minimum_image(), settings_, scheduler_);
   else
@@ -135,8 +136,8 @@ void Simulation::rebuild(bool reorder) {
 }
 
 bool Simulation::compute_forces(ForcePass pass) {
-  const BlockFinisher finish({store_, neighbors_, pairs_, walls_, wall_contacts_, settings_, settings_.gravity,
-                              kick_v_.data(), kick_w_.data()},
+  const BlockFinisher finish({store_, neighbors_, force_tasks_, pairs_, walls_, wall_contacts_, settings_,
+                              settings_.gravity, kick_v_.data(), kick_w_.data()},
                              pass);
   auto block = [&](std::size_t b, bool shared) {
     return finish(b * l1_block, std::min(store_.size(), (b + 1) * l1_block), shared);
@@ -146,21 +147,20 @@ bool Simulation::compute_forces(ForcePass pass) {
   // task's sums are stored: no task waits for another, no second pass over the
   // particles follows, and most blocks are finished by the core that just summed
   // them.
-  const NeighborList& nl = neighbors_;
-  const std::size_t tasks = nl.task_start.size() - 1;
-  std::vector<std::atomic<int32_t>> readers_left(nl.shared_blocks.size());
+  const ForceTaskPlan& plan = force_tasks_;
+  std::vector<std::atomic<int32_t>> readers_left(plan.shared_block_count());
   for (std::size_t q = 0; q < readers_left.size(); ++q)
-    readers_left[q].store(nl.shared_readers[q], std::memory_order_relaxed);
-  std::vector<char> moved_in_task(tasks, 0);
+    readers_left[q].store(plan.shared_block_readers(q), std::memory_order_relaxed);
+  std::vector<char> moved_in_task(plan.task_count(), 0);
   auto task_done = [&](std::size_t task) {
     bool moved = false;
-    const auto [first, end] = nl.task_blocks(task);
+    const auto [first, end] = plan.task_blocks(task);
     for (std::size_t b = first; b < end; ++b)
-      if (!nl.block_shared[b]) moved |= block(b, false);
+      if (!plan.block_shared(b)) moved |= block(b, false);
     // acq_rel: the task finishing a shared block sees what every other reader wrote.
-    for (std::size_t m = nl.task_shared_start[task]; m < nl.task_shared_start[task + 1]; ++m) {
-      const auto q = static_cast<std::size_t>(nl.task_shared[m]);
-      if (readers_left[q].fetch_sub(1, std::memory_order_acq_rel) == 1) moved |= block(nl.shared_blocks[q], true);
+    for (std::size_t m = plan.task_shared_begin(task); m < plan.task_shared_end(task); ++m) {
+      const std::size_t q = plan.task_shared(m);
+      if (readers_left[q].fetch_sub(1, std::memory_order_acq_rel) == 1) moved |= block(plan.shared_block(q), true);
     }
     moved_in_task[task] = moved;
   };
@@ -168,8 +168,8 @@ bool Simulation::compute_forces(ForcePass pass) {
   // no one reads them.
   const bool update_history = pass != ForcePass::setup;
   const bool record_forces = pass != ForcePass::within_run;
-  pairs_.compute(neighbors_, store_, domain_.minimum_image(), settings_, update_history, record_forces, scheduler_,
-                 task_done);
+  pairs_.compute(neighbors_, force_tasks_, store_, domain_.minimum_image(), settings_, update_history, record_forces,
+                 scheduler_, task_done);
   check_overlaps();
   if (pass == ForcePass::within_run) translate_walls();
   return std::any_of(moved_in_task.begin(), moved_in_task.end(), [](char c) { return c != 0; });
@@ -277,8 +277,8 @@ void Simulation::check_overlaps() {
   // blocks they finish): one step's motion off the overlap the pair loop found.
   const ParticleStore& p = store_;
   const auto k = static_cast<std::size_t>(deep);
-  const auto a = static_cast<std::size_t>(neighbors_.i[k]);
-  const auto b = static_cast<std::size_t>(neighbors_.j[k]);
+  const auto a = static_cast<std::size_t>(neighbors_.i()[k]);
+  const auto b = static_cast<std::size_t>(neighbors_.j()[k]);
   const Vec3d d = domain_.minimum_image(p.position(a), p.position(b));
   std::ostringstream msg;
   msg << "blow-up at step " << step_ << " (t = " << time_ << " s, pair forces): particle id " << p.id[a]
@@ -292,8 +292,8 @@ std::vector<PairContactRecord> Simulation::pair_contact_records() const {
   std::vector<PairContactRecord> out;
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     if (!pairs_.touching(k)) continue;
-    const auto a = static_cast<std::size_t>(neighbors_.i[k]);
-    const auto b = static_cast<std::size_t>(neighbors_.j[k]);
+    const auto a = static_cast<std::size_t>(neighbors_.i()[k]);
+    const auto b = static_cast<std::size_t>(neighbors_.j()[k]);
     out.push_back({store_.id[a], store_.id[b], pairs_.force(k),
                    domain_.minimum_image(store_.position(a), store_.position(b))});
   }
@@ -325,7 +325,8 @@ namespace dilatant {
 
 namespace {
 constexpr uint64_t checkpoint_magic = 0x544b43544e414c49ULL;  // "ILANTCKT"
-constexpr uint32_t checkpoint_version = 2;  // 2: walls through a candidate list
+// 2: walls through a candidate list; 3: the force task plan rebuilt on load, not stored
+constexpr uint32_t checkpoint_version = 3;
 }  // namespace
 
 void Simulation::save_checkpoint(const std::string& path) const {
@@ -366,6 +367,7 @@ void Simulation::load_checkpoint(const std::string& path) {
   for (Wall& wall : walls_) r.value(wall.origin);
   store_.load(r);
   neighbors_.load(r);
+  force_tasks_.build(neighbors_, scheduler_);
   pairs_.load(r);
   wall_contacts_.load(r, walls_.size(), store_.size());
   update_index_of_id();

@@ -12,6 +12,7 @@
 
 #include "dilatant/engine/binary_stream.hpp"
 #include "dilatant/engine/cell_grid.hpp"
+#include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/pair_contacts.hpp"
 #include "dilatant/engine/particle_store.hpp"
@@ -81,10 +82,12 @@ void expect_both_carries_agree(HistoryMode mode) {
   PairContacts pc;
   pc.set_materials({combine(m, m)}, 1);
   build(nl);
+  ForceTaskPlan plan;
+  plan.build(nl, sched);
   pc.adopt(nl, p, box, s, {}, index_of_id, sched);
   for (int step = 0; step < 60; ++step) {  // 60 um at 1 m/s: many pairs part and meet
     drift(1);
-    pc.compute(nl, p, box, s, true, true, sched);
+    pc.compute(nl, plan, p, box, s, true, true, sched);
   }
   // As in a step, the particles drift between the last force evaluation and the
   // rebuild: some pairs touch now that did not then, and the other way round. Here
@@ -92,20 +95,19 @@ void expect_both_carries_agree(HistoryMode mode) {
   for (std::size_t n = 0; n < p.size(); ++n) p.vx[n] = -p.vx[n], p.vy[n] = -p.vy[n], p.vz[n] = -p.vz[n];
   drift(20);
   const CarriedHistories carried = pc.touching_histories(nl, p, mode, sched);
-  build(nl);  // the same indices: the old rows are nl.previous_j
+  build(nl);  // the same indices: the old rows are nl.previous_j()
 
   PairContacts by_id = pc, by_merge = pc;
   by_id.adopt(nl, p, box, s, carried, index_of_id, sched);
   by_merge.adopt_same_indices(nl, p, box, s, sched);
   std::size_t restored = 0, with_shear = 0, restored_separated = 0;
-  for (std::size_t a = 0; a + 1 < nl.row_start.size(); ++a)
-    for (auto k = static_cast<std::size_t>(nl.row_start[a]); k < static_cast<std::size_t>(nl.row_start[a + 1]); ++k) {
+  for (std::size_t a = 0; a < nl.particle_count(); ++a)
+    for (std::size_t k = nl.row_begin(a); k < nl.row_end(a); ++k) {
       if (!by_id.touching(k)) continue;
       ++restored;
       with_shear += by_id.shear(k).x != 0;
-      for (auto old = static_cast<std::size_t>(nl.previous_row_start[a]);
-           old < static_cast<std::size_t>(nl.previous_row_start[a + 1]); ++old)
-        if (nl.previous_j[old] == nl.j[k]) restored_separated += !pc.touching(old);
+      for (std::size_t old = nl.previous_row_begin(a); old < nl.previous_row_end(a); ++old)
+        if (nl.previous_j()[old] == nl.j()[k]) restored_separated += !pc.touching(old);
     }
   EXPECT_GT(restored, 100u) << "the case should carry many touching pairs";
   EXPECT_GT(with_shear, 100u);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dilatant/engine/cell_grid.hpp"
+#include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/scheduler.hpp"
@@ -95,10 +96,11 @@ std::size_t expect_list_matches_definition(const Case& c, int threads) {
     }
 
   std::set<std::pair<int32_t, int32_t>> listed;
+  const int32_t *i = nl.i(), *j = nl.j();
   for (std::size_t k = 0; k < nl.pair_count(); ++k) {
-    EXPECT_TRUE(listed.insert({nl.i[k], nl.j[k]}).second) << "pair listed twice: " << nl.i[k] << ", " << nl.j[k];
-    if (k > 0 && nl.i[k] == nl.i[k - 1]) {
-      EXPECT_LT(nl.j[k - 1], nl.j[k]) << "row " << nl.i[k] << " not sorted";
+    EXPECT_TRUE(listed.insert({i[k], j[k]}).second) << "pair listed twice: " << i[k] << ", " << j[k];
+    if (k > 0 && i[k] == i[k - 1]) {
+      EXPECT_LT(j[k - 1], j[k]) << "row " << i[k] << " not sorted";
     }
   }
   for (const auto& e : expected)
@@ -106,22 +108,23 @@ std::size_t expect_list_matches_definition(const Case& c, int threads) {
   for (const auto& l : listed)
     EXPECT_TRUE(expected.count(l)) << "extra pair " << l.first << ", " << l.second;
 
-  // Rows: particle a's slots are [row_start[a], row_start[a + 1]) and all have i = a.
+  // Rows: particle a's slots are [row_begin(a), row_end(a)) and all have i = a.
+  EXPECT_EQ(nl.particle_count(), p.size());
   for (std::size_t a = 0; a < p.size(); ++a)
-    for (int64_t k = nl.row_start[a]; k < nl.row_start[a + 1]; ++k)
-      EXPECT_EQ(nl.i[static_cast<std::size_t>(k)], static_cast<int32_t>(a));
+    for (std::size_t k = nl.row_begin(a); k < nl.row_end(a); ++k) EXPECT_EQ(i[k], static_cast<int32_t>(a));
   // Columns: particle b's entries are its slots as j, in increasing slot order, and
   // column_of_slot is the inverse.
+  const int32_t *column_slots = nl.column_slots(), *column_of_slot = nl.column_of_slot();
   for (std::size_t b = 0; b < p.size(); ++b)
-    for (int64_t m = nl.column_start[b]; m < nl.column_start[b + 1]; ++m) {
-      const auto k = static_cast<std::size_t>(nl.column_slots[static_cast<std::size_t>(m)]);
-      EXPECT_EQ(nl.j[k], static_cast<int32_t>(b));
-      EXPECT_EQ(nl.column_of_slot[k], m);
-      if (m > nl.column_start[b]) {
-        EXPECT_LT(nl.column_slots[static_cast<std::size_t>(m - 1)], nl.column_slots[static_cast<std::size_t>(m)]);
+    for (std::size_t m = nl.column_begin(b); m < nl.column_end(b); ++m) {
+      const auto k = static_cast<std::size_t>(column_slots[m]);
+      EXPECT_EQ(j[k], static_cast<int32_t>(b));
+      EXPECT_EQ(static_cast<std::size_t>(column_of_slot[k]), m);
+      if (m > nl.column_begin(b)) {
+        EXPECT_LT(column_slots[m - 1], column_slots[m]);
       }
     }
-  EXPECT_EQ(static_cast<std::size_t>(nl.column_start[p.size()]), nl.pair_count());
+  EXPECT_EQ(nl.column_end(p.size() - 1), nl.pair_count());
   return expected.size();
 }
 
@@ -184,43 +187,49 @@ TEST(NeighborList, SkinCheckBoundAgreesWithMeasurement) {
 std::size_t expect_shared_blocks_match_readers(const Case& c) {
   const ParticleStore& p = c.store;
   const NeighborList nl = built_list(c, 2);
+  Scheduler sched(2);
+  ForceTaskPlan plan;
+  plan.build(nl, sched);
 
-  const std::size_t block = NeighborList::check_block;
-  const std::size_t blocks = (p.size() + block - 1) / block, tasks = nl.task_start.size() - 1;
+  const std::size_t block = ForceTaskPlan::block;
+  const std::size_t blocks = (p.size() + block - 1) / block, tasks = plan.task_count();
   auto task_of = [&](std::size_t a) {
     std::size_t t = 0;
-    while (nl.task_start[t + 1] <= a) ++t;  // skips empty tasks
+    while (plan.task_end(t) <= a) ++t;  // skips empty tasks
     return t;
   };
+  const int32_t *i = nl.i(), *j = nl.j();
   std::vector<std::set<std::size_t>> readers(blocks);
   for (std::size_t a = 0; a < p.size(); ++a) readers[a / block].insert(task_of(a));
   for (std::size_t k = 0; k < nl.pair_count(); ++k) {
-    const std::size_t t = task_of(static_cast<std::size_t>(nl.i[k]));
-    readers[static_cast<std::size_t>(nl.i[k]) / block].insert(t);
-    readers[static_cast<std::size_t>(nl.j[k]) / block].insert(t);
+    const std::size_t t = task_of(static_cast<std::size_t>(i[k]));
+    readers[static_cast<std::size_t>(i[k]) / block].insert(t);
+    readers[static_cast<std::size_t>(j[k]) / block].insert(t);
   }
 
   std::vector<std::size_t> shared;
   for (std::size_t b = 0; b < blocks; ++b) {
-    EXPECT_EQ(nl.block_shared[b] != 0, readers[b].size() > 1) << "block " << b;
+    EXPECT_EQ(plan.block_shared(b), readers[b].size() > 1) << "block " << b;
     if (readers[b].size() > 1) shared.push_back(b);
   }
-  EXPECT_EQ(nl.shared_blocks, shared);
-  for (std::size_t q = 0; q < std::min(shared.size(), nl.shared_readers.size()); ++q)
-    EXPECT_EQ(static_cast<std::size_t>(nl.shared_readers[q]), readers[shared[q]].size())
+  std::vector<std::size_t> planned;
+  for (std::size_t q = 0; q < plan.shared_block_count(); ++q) planned.push_back(plan.shared_block(q));
+  EXPECT_EQ(planned, shared);
+  for (std::size_t q = 0; q < std::min(shared.size(), plan.shared_block_count()); ++q)
+    EXPECT_EQ(static_cast<std::size_t>(plan.shared_block_readers(q)), readers[shared[q]].size())
         << "shared block " << shared[q];
   std::vector<int> unshared_owners(blocks, 0);
   for (std::size_t t = 0; t < tasks; ++t) {
     std::set<std::size_t> listed, expected;
-    for (std::size_t m = nl.task_shared_start[t]; m < nl.task_shared_start[t + 1]; ++m)
-      listed.insert(nl.shared_blocks[static_cast<std::size_t>(nl.task_shared[m])]);
+    for (std::size_t m = plan.task_shared_begin(t); m < plan.task_shared_end(t); ++m)
+      listed.insert(plan.shared_block(plan.task_shared(m)));
     for (std::size_t b : shared)
       if (readers[b].count(t)) expected.insert(b);
     EXPECT_EQ(listed, expected) << "task " << t;
     // The unshared blocks of task t: read by t alone.
-    const auto [first, end] = nl.task_blocks(t);
+    const auto [first, end] = plan.task_blocks(t);
     for (std::size_t b = first; b < end; ++b)
-      if (!nl.block_shared[b]) {
+      if (!plan.block_shared(b)) {
         EXPECT_EQ(readers[b], std::set<std::size_t>{t}) << "block " << b;
         ++unshared_owners[b];
       }
@@ -246,7 +255,7 @@ TEST(NeighborList, SharedBlocksListEveryReadingTask) {
   grid.bin(sorted.store, sorted.domain, 2 * rmax + sorted.skin);
   sorted.store.permute(std::vector<std::size_t>(grid.cell_order().begin(), grid.cell_order().end()));
   const std::size_t shared = expect_shared_blocks_match_readers(sorted);
-  const std::size_t blocks = (sorted.store.size() + NeighborList::check_block - 1) / NeighborList::check_block;
+  const std::size_t blocks = (sorted.store.size() + ForceTaskPlan::block - 1) / ForceTaskPlan::block;
   EXPECT_GT(shared, 0u);
   EXPECT_LT(shared, blocks) << "some blocks of a sorted store should be read by one task alone";
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dilatant/engine/force_settings.hpp"
+#include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/pair_contacts.hpp"
 #include "dilatant/engine/particle_store.hpp"
@@ -32,6 +33,7 @@ class BlockFinisher {
   struct Parts {
     ParticleStore& store;
     NeighborList& neighbors;  // the skin check keeps its per-block bounds there
+    const ForceTaskPlan& tasks;
     const PairContacts& pairs;
     const std::vector<Wall>& walls;
     WallContacts& wall_contacts;

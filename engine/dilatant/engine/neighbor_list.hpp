@@ -5,7 +5,6 @@
 // particles are left out: they never exert forces that matter.
 #include <cstddef>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "dilatant/engine/aligned_vector.hpp"
@@ -43,59 +42,41 @@ class NeighborList {
   /// most blocks skip the pass over the build positions.
   bool moved_in_block(const ParticleStore& p, std::size_t begin, std::size_t end, double step);
 
-  std::size_t pair_count() const { return i.size(); }
+  std::size_t pair_count() const { return i_.size(); }
+  /// The particles the list was built for (0 before the first build).
+  std::size_t particle_count() const { return row_start_.empty() ? 0 : row_start_.size() - 1; }
   std::size_t builds() const { return builds_; }
 
-  /// Pair slots per force task, at most about; tasks are whole rows (see task_start).
-  /// Large enough that most pairs have both particles in one task (see
-  /// column_remote_end). The task count is rounded up to a multiple of
-  /// task_multiple, so that 2 or 4 threads get equal shares of a small system, and
-  /// so that when one core runs slower (a busy SMT sibling, a lower clock) the other
-  /// can take over whole tasks: with 4 tasks it could take at most one of the slow
-  /// thread's two (measured: 8 tasks 1.14x on 2 threads with one thread 1.67x
-  /// slower, 0.98x with both at full speed).
-  static constexpr std::size_t task_slots = 8192;
-  static constexpr std::size_t task_multiple = 8;
-
-  AlignedVector<int32_t> i, j;       // slot k pairs particles i[k] < j[k]
-  std::vector<int64_t> row_start;    // slots of particle n as i: [row_start[n], row_start[n+1])
-  // The rows as they were before the last build (empty before the second): where the
-  // particles kept their indices, a pair's old slot is found by merging rows.
-  AlignedVector<int32_t> previous_j;
-  std::vector<int64_t> previous_row_start;
-  std::vector<int64_t> column_start; // slots of particle n as j: column_slots[column_start[n] ...]
-  std::vector<int32_t> column_slots;
-  std::vector<int32_t> column_of_slot;  // where slot k stands in column_slots
-  std::vector<int64_t> column_remote_end;  // column entries of n from earlier tasks:
-                                           // [column_start[n], column_remote_end[n])
-  std::vector<std::size_t> task_start;  // particle ranges [task_start[t], task_start[t+1]) of
-                                        // about equal slot counts; fixed by the list alone
-
-  /// Blocks of check_block particles: block b holds [b * check_block, (b + 1) * check_block).
-  /// A block is shared when more than one force task reads its particles: one of
-  /// them is j of a pair of an earlier task, or the block straddles two tasks. Only
-  /// its own task reads an unshared block, so once that task's forces are summed the
-  /// block can be integrated while other tasks still run; a shared block, once all
-  /// the tasks that read it are done.
-  std::vector<uint8_t> block_shared;
-  std::vector<std::size_t> shared_blocks;  // their indices, ascending
-  std::vector<int32_t> shared_readers;     // per shared block: how many tasks read it
-  /// The shared blocks task t reads (positions in shared_blocks):
-  /// task_shared[task_shared_start[t] ...task_shared_start[t + 1]).
-  std::vector<std::size_t> task_shared_start;
-  std::vector<int32_t> task_shared;
-  /// The whole blocks within task t: [first, second).
-  std::pair<std::size_t, std::size_t> task_blocks(std::size_t t) const {
-    const std::size_t n = task_start.back(), end = task_start[t + 1];
-    return {(task_start[t] + check_block - 1) / check_block,
-            end == n ? (n + check_block - 1) / check_block : end / check_block};
-  }
+  /// Slot k pairs particles i()[k] < j()[k]. Raw arrays, for the kernels' loops.
+  const int32_t* i() const { return i_.data(); }
+  const int32_t* j() const { return j_.data(); }
+  /// The slots of particle n as i, [row_begin(n), row_end(n)), sorted by j.
+  std::size_t row_begin(std::size_t n) const { return static_cast<std::size_t>(row_start_[n]); }
+  std::size_t row_end(std::size_t n) const { return static_cast<std::size_t>(row_start_[n + 1]); }
+  /// The rows as they were before the last build (none before the second), in the
+  /// same form: where the particles kept their indices, a pair's old slot is found
+  /// by merging rows.
+  const int32_t* previous_j() const { return previous_j_.data(); }
+  std::size_t previous_row_begin(std::size_t n) const { return static_cast<std::size_t>(previous_row_start_[n]); }
+  std::size_t previous_row_end(std::size_t n) const { return static_cast<std::size_t>(previous_row_start_[n + 1]); }
+  /// The slots of particle n as j: column_slots()[m] for m in [column_begin(n),
+  /// column_end(n)), ascending; column_of_slot()[k] is where slot k stands there.
+  std::size_t column_begin(std::size_t n) const { return static_cast<std::size_t>(column_start_[n]); }
+  std::size_t column_end(std::size_t n) const { return static_cast<std::size_t>(column_start_[n + 1]); }
+  const int32_t* column_slots() const { return column_slots_.data(); }
+  const int32_t* column_of_slot() const { return column_of_slot_.data(); }
 
  private:
   /// The largest |x - x0|^2 of [begin, end) since the build; NaN if one is NaN.
   double largest_displacement_sq(const ParticleStore& p, std::size_t begin, std::size_t end) const;
 
-  void mark_shared_blocks(Scheduler& s);
+  AlignedVector<int32_t> i_, j_;      // per slot
+  std::vector<int64_t> row_start_;    // per particle + 1
+  AlignedVector<int32_t> previous_j_;
+  std::vector<int64_t> previous_row_start_;
+  std::vector<int64_t> column_start_;  // per particle + 1, into column_slots_
+  std::vector<int32_t> column_slots_;
+  std::vector<int32_t> column_of_slot_;  // per slot
 
   // The build's working arrays, kept so that a rebuild neither allocates nor zeroes
   // them: the particles in cell order, the row lengths, each chunk's rows.

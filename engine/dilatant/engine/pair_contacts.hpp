@@ -12,6 +12,7 @@
 #include "dilatant/engine/contact_model.hpp"
 #include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/force_settings.hpp"
+#include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/scheduler.hpp"
@@ -53,7 +54,7 @@ class PairContacts {
 
   /// The same state as touching_histories before the build and adopt after it, for a
   /// rebuild after which every particle kept its index (no reorder): each particle's
-  /// old row (nl.previous_j) and new row are both sorted by j, so one merge per row
+  /// old row (nl.previous_j()) and new row are both sorted by j, so one merge per row
   /// finds every pair's old slot, with no records, ids or searches.
   void adopt_same_indices(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
                           const ForceSettings& s, Scheduler& sched);
@@ -64,30 +65,28 @@ class PairContacts {
     material_count_ = material_count;
   }
 
-  /// Evaluates every touching pair. Each particle's contacts with partners in its
-  /// own task are summed into p.f and p.t (overwritten first), in slot order; what a
-  /// particle receives from pairs of earlier tasks waits for add_remote_as_j. With
-  /// record_forces, each touching slot's force is kept for force(k) (output).
-  /// task_done(t), if given, runs on task t's thread once its sums are stored.
-  void compute(const NeighborList& nl, ParticleStore& p, const MinimumImage& box, const ForceSettings& s,
-               bool update_history, bool record_forces, Scheduler& sched,
+  /// Evaluates every touching pair, task by task of `plan` (built for nl). Each
+  /// particle's contacts with partners in its own task are summed into p.f and p.t
+  /// (overwritten first), in slot order; what a particle receives from pairs of
+  /// earlier tasks waits for add_remote_as_j. With record_forces, each touching
+  /// slot's force is kept for force(k) (output). task_done(t), if given, runs on
+  /// task t's thread once its sums are stored.
+  void compute(const NeighborList& nl, const ForceTaskPlan& plan, ParticleStore& p, const MinimumImage& box,
+               const ForceSettings& s, bool update_history, bool record_forces, Scheduler& sched,
                const std::function<void(std::size_t task)>& task_done = {});
 
   /// Checkpointing: all per-slot state, exactly.
   void save(BinaryWriter& w) const;
   void load(BinaryReader& r);
 
-  /// Whether particle n is j of pairs whose i lies in an earlier task.
-  bool receives_remote_as_j(const NeighborList& nl, std::size_t n) const {
-    return nl.column_remote_end[n] > nl.column_start[n];
-  }
-
   /// Adds to force/torque what particle n receives as j from pairs of earlier
-  /// tasks, in column order: one contiguous run, zero for pairs not touching.
-  void add_remote_as_j(const NeighborList& nl, std::size_t n, Vec3d& force, Vec3d& torque) const {
+  /// tasks of `plan`, in column order: one contiguous run, zero for pairs not
+  /// touching.
+  void add_remote_as_j(const NeighborList& nl, const ForceTaskPlan& plan, std::size_t n, Vec3d& force,
+                       Vec3d& torque) const {
     Vec3d f = force, t = torque;
-    const auto end = static_cast<std::size_t>(nl.column_remote_end[n]);
-    for (auto m = static_cast<std::size_t>(nl.column_start[n]); m < end; ++m) {
+    const std::size_t end = plan.remote_column_end(n);
+    for (std::size_t m = nl.column_begin(n); m < end; ++m) {
       const JSide& c = j_side_[m];
       f.x += c.force[0], f.y += c.force[1], f.z += c.force[2];
       t.x += c.torque[0], t.y += c.torque[1], t.z += c.torque[2];
@@ -116,7 +115,7 @@ class PairContacts {
     flag_[k] = 0;
     for (int q = 0; q < constant_count; ++q) constants_[q][k] = 0;  // set on first touch
     if (material_count_ > 1) {
-      const auto a = static_cast<std::size_t>(nl.i[k]), b = static_cast<std::size_t>(nl.j[k]);
+      const auto a = static_cast<std::size_t>(nl.i()[k]), b = static_cast<std::size_t>(nl.j()[k]);
       friction_[k] = materials_[static_cast<std::size_t>(p.material[a] * material_count_ + p.material[b])].friction;
     }
   }

@@ -16,6 +16,7 @@
 #include "dilatant/engine/contact_model.hpp"
 #include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/force_settings.hpp"
+#include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/pair_contacts.hpp"
 #include "dilatant/engine/particle_store.hpp"
@@ -78,6 +79,7 @@ class Simulation {
   const Domain& domain() const { return domain_; }
   const SimulationSettings& settings() const { return settings_; }
   const NeighborList& neighbors() const { return neighbors_; }
+  const ForceTaskPlan& force_tasks() const { return force_tasks_; }
   const PairContacts& pair_contacts() const { return pairs_; }
   const WallContacts& wall_contacts() const { return wall_contacts_; }
   int64_t step() const { return step_; }
@@ -121,6 +123,7 @@ class Simulation {
   std::vector<Wall> walls_;
   CellGrid grid_;
   NeighborList neighbors_;
+  ForceTaskPlan force_tasks_;  // built from neighbors_ after each build and load
   PairContacts pairs_;
   WallContacts wall_contacts_;
   std::vector<int64_t> index_of_id_;
