@@ -13,6 +13,40 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
                          Scheduler& s) {
   previous_j_.swap(j_);
   previous_row_start_.swap(row_start_);
+  copy_in_cell_order(p, grid, s);
+  find_partners(p, domain, grid, skin, s);
+  join_rows(p.size(), s);
+  transpose(p.size());
+  keep_build_positions(p, s);
+  skin_ = skin;
+  ++builds_;
+}
+
+void NeighborList::copy_in_cell_order(const ParticleStore& p, const CellGrid& grid, Scheduler& s) {
+  // In cell order, a cell's candidates are read contiguously, as whole SIMD batches;
+  // the index and whether free are doubles (exact) so the whole test runs in one
+  // lane type. Padded by a batch: lanes past a cell's end are masked off, but read.
+  const std::size_t n = p.size();
+  const std::vector<int64_t>& order = grid.cell_order();
+  Scratch& w = scratch_;
+  for (auto* v : {&w.x, &w.y, &w.z, &w.r, &w.key, &w.free}) {
+    v->resize(n + simd::width);
+    std::fill(v->begin() + static_cast<std::ptrdiff_t>(n), v->end(), 0.0);  // the padding is read
+  }
+  w.index.resize(n + 8);
+  s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t m = begin; m < end; ++m) {
+      const auto b = static_cast<std::size_t>(order[m]);
+      w.x[m] = p.x[b], w.y[m] = p.y[b], w.z[m] = p.z[b], w.r[m] = p.radius[b];
+      w.index[m] = static_cast<int32_t>(b);
+      w.key[m] = static_cast<double>(b);
+      w.free[m] = p.is_free(b) ? 1.0 : 0.0;
+    }
+  });
+}
+
+void NeighborList::find_partners(const ParticleStore& p, const Domain& domain, const CellGrid& grid, double skin,
+                                 Scheduler& s) {
   const std::size_t n = p.size();
   const std::size_t chunks = (n + chunk - 1) / chunk;
   std::vector<std::vector<int32_t>>& chunk_j = scratch_.rows;
@@ -22,30 +56,11 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
   count[0] = 0;
   const MinimumImage box = domain.minimum_image();
 
-  // The particles in cell order, so that a cell's candidates are read contiguously,
-  // as whole SIMD batches; the index and whether free are doubles (exact) so the
-  // whole test runs in one lane type. Padded by a batch: lanes past a cell's end
-  // are masked off, but read.
   using simd::Batch;
   constexpr std::size_t width = simd::width;
-  const std::vector<int64_t>& order = grid.cell_order();
-  Scratch& w = scratch_;
-  for (auto* v : {&w.x, &w.y, &w.z, &w.r, &w.key, &w.free}) {
-    v->resize(n + width);
-    std::fill(v->begin() + static_cast<std::ptrdiff_t>(n), v->end(), 0.0);  // the padding is read
-  }
-  w.index.resize(n + 8);
-  AlignedVector<double>&bx = w.x, &by = w.y, &bz = w.z, &br = w.r, &bkey = w.key, &bfree = w.free;
-  AlignedVector<int32_t>& bindex = w.index;
-  s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t m = begin; m < end; ++m) {
-      const auto b = static_cast<std::size_t>(order[m]);
-      bx[m] = p.x[b], by[m] = p.y[b], bz[m] = p.z[b], br[m] = p.radius[b];
-      bindex[m] = static_cast<int32_t>(b);
-      bkey[m] = static_cast<double>(b);
-      bfree[m] = p.is_free(b) ? 1.0 : 0.0;
-    }
-  });
+  const AlignedVector<double>&bx = scratch_.x, &by = scratch_.y, &bz = scratch_.z, &br = scratch_.r,
+                          &bkey = scratch_.key, &bfree = scratch_.free;
+  const AlignedVector<int32_t>& bindex = scratch_.index;
   alignas(64) double lane_of[width];
   for (std::size_t l = 0; l < width; ++l) lane_of[l] = static_cast<double>(l);
   const Batch lane = Batch::load_aligned(lane_of);
@@ -100,24 +115,29 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
       count[a + 1] = static_cast<int64_t>(found);
     }
   });
+}
 
+void NeighborList::join_rows(std::size_t n, Scheduler& s) {
+  const std::vector<int64_t>& count = scratch_.count;
   row_start_.assign(n + 1, 0);
   for (std::size_t a = 0; a < n; ++a) row_start_[a + 1] = row_start_[a] + count[a + 1];
   const std::size_t pairs = static_cast<std::size_t>(row_start_[n]);
   i_.resize(pairs);
   j_.resize(pairs);
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
-    const std::vector<int32_t>& src = chunk_j[begin / chunk];
-    std::size_t k = static_cast<std::size_t>(row_start_[begin]);
-    std::copy(src.begin(), src.end(), j_.begin() + static_cast<std::ptrdiff_t>(k));
+    const std::vector<int32_t>& src = scratch_.rows[begin / chunk];
+    std::copy(src.begin(), src.end(), j_.begin() + row_start_[begin]);
     for (std::size_t a = begin; a < end; ++a)
       for (int64_t m = row_start_[a]; m < row_start_[a + 1]; ++m) i_[static_cast<std::size_t>(m)] = static_cast<int32_t>(a);
   });
+}
 
-  // Transpose: for each particle, its pairs as j, in increasing pair order. One
-  // serial counting pass and one filling pass in slot order, which leaves every
-  // column sorted: integer atomics in parallel cost more here, even on one thread,
-  // and bounce cache lines between threads.
+void NeighborList::transpose(std::size_t n) {
+  // For each particle, its pairs as j, in increasing pair order. One serial counting
+  // pass and one filling pass in slot order, which leaves every column sorted:
+  // integer atomics in parallel cost more here, even on one thread, and bounce cache
+  // lines between threads.
+  const std::size_t pairs = pair_count();
   column_start_.assign(n + 1, 0);
   for (std::size_t k = 0; k < pairs; ++k) ++column_start_[static_cast<std::size_t>(j_[k]) + 1];
   for (std::size_t a = 0; a < n; ++a) column_start_[a + 1] += column_start_[a];
@@ -129,14 +149,15 @@ void NeighborList::build(const ParticleStore& p, const Domain& domain, const Cel
     column_slots_[static_cast<std::size_t>(m)] = static_cast<int32_t>(k);
     column_of_slot_[k] = static_cast<int32_t>(m);
   }
+}
 
+void NeighborList::keep_build_positions(const ParticleStore& p, Scheduler& s) {
+  const std::size_t n = p.size();
   x0_.resize(n), y0_.resize(n), z0_.resize(n);
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t a = begin; a < end; ++a) x0_[a] = p.x[a], y0_[a] = p.y[a], z0_[a] = p.z[a];
   });
   block_bound_.assign((n + check_block - 1) / check_block, 0.0);
-  skin_ = skin;
-  ++builds_;
 }
 
 bool NeighborList::moved_in_block(const ParticleStore& p, std::size_t begin, std::size_t end, double step) {

@@ -67,6 +67,18 @@ class NeighborList {
   const int32_t* column_of_slot() const { return column_of_slot_.data(); }
 
  private:
+  // The phases of build, in order.
+  /// Copies positions, radii, indices and whether free into scratch_, in cell order.
+  void copy_in_cell_order(const ParticleStore& p, const CellGrid& grid, Scheduler& s);
+  /// Each particle's partners j > i, sorted: the SIMD stencil search, by chunk.
+  void find_partners(const ParticleStore& p, const Domain& domain, const CellGrid& grid, double skin, Scheduler& s);
+  /// The chunks' rows joined into i, j and row_start.
+  void join_rows(std::size_t n, Scheduler& s);
+  /// The columns, from the rows.
+  void transpose(std::size_t n);
+  /// The positions the skin check measures against.
+  void keep_build_positions(const ParticleStore& p, Scheduler& s);
+
   /// The largest |x - x0|^2 of [begin, end) since the build; NaN if one is NaN.
   double largest_displacement_sq(const ParticleStore& p, std::size_t begin, std::size_t end) const;
 
