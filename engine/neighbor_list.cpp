@@ -128,7 +128,7 @@ void NeighborList::join_rows(std::size_t n, Scheduler& s) {
     const std::vector<int32_t>& src = scratch_.rows[begin / chunk];
     std::copy(src.begin(), src.end(), j_.begin() + row_start_[begin]);
     for (std::size_t a = begin; a < end; ++a)
-      for (int64_t m = row_start_[a]; m < row_start_[a + 1]; ++m) i_[static_cast<std::size_t>(m)] = static_cast<int32_t>(a);
+      for (std::size_t k = row_begin(a); k < row_end(a); ++k) i_[k] = static_cast<int32_t>(a);
   });
 }
 
@@ -198,13 +198,15 @@ double NeighborList::largest_displacement_sq(const ParticleStore& p, std::size_t
 namespace dilatant {
 
 void NeighborList::save(BinaryWriter& w) const {
-  w.array(i_), w.array(j_), w.array(row_start_), w.array(column_start_), w.array(column_slots_), w.array(column_of_slot_);
+  w.array(i_), w.array(j_), w.array(row_start_);
+  w.array(column_start_), w.array(column_slots_), w.array(column_of_slot_);
   w.array(x0_), w.array(y0_), w.array(z0_);
   w.value(skin_), w.value(builds_);
 }
 
 void NeighborList::load(BinaryReader& r) {
-  r.array(i_), r.array(j_), r.array(row_start_), r.array(column_start_), r.array(column_slots_), r.array(column_of_slot_);
+  r.array(i_), r.array(j_), r.array(row_start_);
+  r.array(column_start_), r.array(column_slots_), r.array(column_of_slot_);
   r.array(x0_), r.array(y0_), r.array(z0_);
   r.value(skin_), r.value(builds_);
   // Not stored: unknown until measured, so the first check of each block measures.

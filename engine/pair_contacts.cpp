@@ -15,7 +15,8 @@ CarriedHistories PairContacts::touching_histories(const NeighborList& nl, const 
     std::vector<CarriedHistory>& out = parts[begin / chunk];
     for (std::size_t k = begin; k < end; ++k) {
       if (!touching(k) && !(keep_separated && (shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0))) continue;
-      CarriedHistory h{p.id[static_cast<std::size_t>(nl.i()[k])], p.id[static_cast<std::size_t>(nl.j()[k])], shear(k), {}};
+      const auto a = static_cast<std::size_t>(nl.i()[k]), b = static_cast<std::size_t>(nl.j()[k]);
+      CarriedHistory h{p.id[a], p.id[b], shear(k), {}};
       for (int q = 0; q < max_pair_constants; ++q) {
         const AlignedVector<double>& c = constants_[static_cast<std::size_t>(q)];
         h.constants[q] = c.empty() ? 0.0 : c[k];  // a law uses the first constant_count
