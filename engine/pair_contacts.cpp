@@ -14,8 +14,11 @@ CarriedHistories PairContacts::touching_histories(const NeighborList& nl, const 
   sched.for_chunks(size(), chunk, [&](std::size_t begin, std::size_t end) {
     std::vector<CarriedHistory>& out = parts[begin / chunk];
     for (std::size_t k = begin; k < end; ++k) {
-      if (!touching(k) && !(keep_separated && (shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0))) continue;
-      CarriedHistory h{p.id[static_cast<std::size_t>(nl.i[k])], p.id[static_cast<std::size_t>(nl.j[k])], shear(k), {}};
+      if (!touching(k) && !(keep_separated && (shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0 ||
+                                               shear_jx_[k] != 0 || shear_jy_[k] != 0 || shear_jz_[k] != 0)))
+        continue;
+      CarriedHistory h{p.id[static_cast<std::size_t>(nl.i[k])], p.id[static_cast<std::size_t>(nl.j[k])], shear(k),
+                       {shear_jx_[k], shear_jy_[k], shear_jz_[k]}, {}};
       for (int q = 0; q < max_pair_constants; ++q) {
         const AlignedVector<double>& c = constants_[static_cast<std::size_t>(q)];
         h.constants[q] = c.empty() ? 0.0 : c[k];  // a law uses the first constant_count
@@ -90,7 +93,8 @@ void PairContacts::set_law_constants(std::size_t k, const NeighborList& nl, cons
 
 int PairContacts::size_state(std::size_t n, const PairForceSettings& s) {
   // Sized without copying or zeroing (the caller sets every slot).
-  for (auto* v : {&shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) size_for_slots(*v, n);
+  for (auto* v : {&shear_x_, &shear_y_, &shear_z_, &shear_jx_, &shear_jy_, &shear_jz_, &force_x_, &force_y_, &force_z_})
+    size_for_slots(*v, n);
   // One material: one friction for every pair, and no per-slot array to fill and read.
   size_for_slots(friction_, material_count_ > 1 ? n : 0);
   size_for_slots(j_side_, n);
@@ -106,8 +110,9 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
   // the per-slot state between rebuilds).
   AlignedVector<double> old_constants[max_pair_constants];
   for (int c = 0; c < max_pair_constants; ++c) old_constants[c].swap(constants_[c]);
-  AlignedVector<double> old_shear_x, old_shear_y, old_shear_z;
+  AlignedVector<double> old_shear_x, old_shear_y, old_shear_z, old_shear_jx, old_shear_jy, old_shear_jz;
   old_shear_x.swap(shear_x_), old_shear_y.swap(shear_y_), old_shear_z.swap(shear_z_);
+  old_shear_jx.swap(shear_jx_), old_shear_jy.swap(shear_jy_), old_shear_jz.swap(shear_jz_);
   AlignedVector<uint8_t> old_flag;
   old_flag.swap(flag_);
   const int constant_count = size_state(nl.pair_count(), s);
@@ -125,9 +130,11 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
         // What touching_histories would carry, restored as adopt restores it.
         const bool carried =
             old_flag[old] != 0 ||
-            (keep_separated && (old_shear_x[old] != 0 || old_shear_y[old] != 0 || old_shear_z[old] != 0));
+            (keep_separated && (old_shear_x[old] != 0 || old_shear_y[old] != 0 || old_shear_z[old] != 0 ||
+                                old_shear_jx[old] != 0 || old_shear_jy[old] != 0 || old_shear_jz[old] != 0));
         if (!carried || (keep_separated && !detail::overlaps(pv, box, nl.i.data(), nl.j.data(), k))) continue;
         shear_x_[k] = old_shear_x[old], shear_y_[k] = old_shear_y[old], shear_z_[k] = old_shear_z[old];
+        shear_jx_[k] = old_shear_jx[old], shear_jy_[k] = old_shear_jy[old], shear_jz_[k] = old_shear_jz[old];
         for (int q = 0; q < constant_count; ++q) constants_[q][k] = old_constants[q][old];
         flag_[k] = 1;
       }
@@ -157,17 +164,18 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
     for (const CarriedHistory& h : carried[part]) {
       const auto a = static_cast<int32_t>(index_of_id[static_cast<std::size_t>(h.id_i)]);
       const auto b = static_cast<int32_t>(index_of_id[static_cast<std::size_t>(h.id_j)]);
-      // The pair may now be stored the other way round: shear flips sign with i and j.
+      // The pair may now be stored the other way round: then i's side is the old j
+      // side (for a pair within the box, -shear: the sign flips with i and j).
       const bool same_order = a < b;
       const int64_t k = same_order ? find_in_row(static_cast<std::size_t>(a), b) : find_in_row(static_cast<std::size_t>(b), a);
       if (k < 0) continue;  // cannot happen for a touching pair: it lies within the skin
       const auto kk = static_cast<std::size_t>(k);
       // The same overlap test as find_touching's.
       if (only_overlapping && !detail::overlaps(pv, box, nl.i.data(), nl.j.data(), kk)) continue;
-      const double sign = same_order ? 1.0 : -1.0;
-      shear_x_[kk] = sign * h.shear.x;
-      shear_y_[kk] = sign * h.shear.y;
-      shear_z_[kk] = sign * h.shear.z;
+      const Vec3d& si = same_order ? h.shear : h.shear_j;
+      const Vec3d& sj = same_order ? h.shear_j : h.shear;
+      shear_x_[kk] = si.x, shear_y_[kk] = si.y, shear_z_[kk] = si.z;
+      shear_jx_[kk] = sj.x, shear_jy_[kk] = sj.y, shear_jz_[kk] = sj.z;
       for (int q = 0; q < constant_count; ++q) constants_[q][kk] = h.constants[q];
       flag_[kk] = 1;
     }
@@ -183,6 +191,7 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
   sv.friction = material_count_ > 1 ? friction_.data() : nullptr;
   sv.uniform_friction = materials_.empty() ? 0.0 : materials_.front().friction;
   sv.shear_x = shear_x_.data(), sv.shear_y = shear_y_.data(), sv.shear_z = shear_z_.data();
+  sv.shear_jx = shear_jx_.data(), sv.shear_jy = shear_jy_.data(), sv.shear_jz = shear_jz_.data();
   const bool zero_separated = s.contact.history == HistoryMode::zero_on_separation;
   const std::size_t tasks = nl.task_start.size() - 1;
   std::vector<int64_t> too_deep(tasks, -1);
@@ -207,7 +216,8 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
       for (std::size_t q = 0; q < separated; ++q) {
         const auto k = static_cast<std::size_t>(w.separated[q]);
         j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = JSide{};
-        if (zero_separated && update_history) shear_x_[k] = shear_y_[k] = shear_z_[k] = 0;
+        if (zero_separated && update_history)
+          shear_x_[k] = shear_y_[k] = shear_z_[k] = shear_jx_[k] = shear_jy_[k] = shear_jz_[k] = 0;
       }
       // Sums onto this task's particles, in contact (slot) order: i's own row comes
       // after the rows where it is j. A j beyond the task is left for add_remote_as_j.
@@ -229,19 +239,19 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
             const auto j = static_cast<std::size_t>(t.j[c]);
             if (j < pb) {
               double* sj = sum + 8 * (j - pa);
-              sj[0] -= fx, sj[1] -= fy, sj[2] -= fz;
+              sj[0] += b.f[B::fjx][q], sj[1] += b.f[B::fjy][q], sj[2] += b.f[B::fjz][q];
               sj[3] += b.f[B::tjx][q], sj[4] += b.f[B::tjy][q], sj[5] += b.f[B::tjz][q];
             } else {
               j_side_[static_cast<std::size_t>(nl.column_of_slot[k])] = {
-                  {-fx, -fy, -fz}, {b.f[B::tjx][q], b.f[B::tjy][q], b.f[B::tjz][q]}};
+                  {b.f[B::fjx][q], b.f[B::fjy][q], b.f[B::fjz][q]}, {b.f[B::tjx][q], b.f[B::tjy][q], b.f[B::tjz][q]}};
             }
           }
         };
         const int64_t deep =
-            s.use_simd ? touching_pair_forces<Law, true>(s.contact, pv, sv, t, count, add, s.timestep, update_history,
-                                                         s.max_overlap_fraction)
-                       : touching_pair_forces<Law, false>(s.contact, pv, sv, t, count, add, s.timestep, update_history,
-                                                          s.max_overlap_fraction);
+            s.use_simd ? touching_pair_forces<Law, true>(s.contact, pv, sv, box, t, count, add, s.timestep,
+                                                         update_history, s.max_overlap_fraction)
+                       : touching_pair_forces<Law, false>(s.contact, pv, sv, box, t, count, add, s.timestep,
+                                                          update_history, s.max_overlap_fraction);
         if (deep >= 0) too_deep[task] = t.slot[deep];
       };
       // Recording each contact's force for output costs three stores per contact.
@@ -267,12 +277,14 @@ void PairContacts::compute(const NeighborList& nl, ParticleStore& p, const Minim
 void PairContacts::save(BinaryWriter& w) const {
   for (const auto& c : constants_) w.array(c);
   w.array(friction_), w.array(shear_x_), w.array(shear_y_), w.array(shear_z_), w.array(flag_);
+  w.array(shear_jx_), w.array(shear_jy_), w.array(shear_jz_);
   w.array(force_x_), w.array(force_y_), w.array(force_z_), w.array(j_side_);
 }
 
 void PairContacts::load(BinaryReader& r) {
   for (auto& c : constants_) r.array(c);
   r.array(friction_), r.array(shear_x_), r.array(shear_y_), r.array(shear_z_), r.array(flag_);
+  r.array(shear_jx_), r.array(shear_jy_), r.array(shear_jz_);
   r.array(force_x_), r.array(force_y_), r.array(force_z_), r.array(j_side_);
 }
 

@@ -42,6 +42,8 @@ struct BedRun {
   std::vector<double> bytes;  // x, v, w by id
   std::vector<double> contact_forces;  // id_i, id_j, force of each pair contact, by ids
   double record_mismatch;  // largest |f - sum of its contact records| / their sizes' sum (or |f|)
+  double periodic_record_mismatch;  // largest |f - sum of its contact records| (N), particles in
+                                    // pairs across a periodic boundary
   std::size_t contacts;
   double solid_fraction;  // between the wall planes' centres
   double seconds;
@@ -118,20 +120,29 @@ BedRun run_bed(int threads, int64_t steps, int64_t per_call = 0) {
       out.contact_forces.push_back(v);
   // Without gravity or walls, a particle's force is the sum of its contact records.
   std::vector<Vec3d> sum(static_cast<std::size_t>(id), Vec3d{0, 0, 0});
+  // Except for pairs across a periodic boundary: LIGGGHTS (newton off) evaluates those
+  // from each side against the other's ghost, and so does dilatant (pair_kernel.hpp):
+  // j's force is its own side's, not -force_on_i.
   std::vector<double> size(static_cast<std::size_t>(id), 0.0);
+  std::vector<char> periodic(static_cast<std::size_t>(id), 0);
   for (const auto& c : records) {
     const auto a = static_cast<std::size_t>(c.id_i), b = static_cast<std::size_t>(c.id_j);
     sum[a] = sum[a] + c.force_on_i, sum[b] = sum[b] - c.force_on_i;
+    const Vec3d raw = sim.particles().position(sim.index_of(c.id_i)) - sim.particles().position(sim.index_of(c.id_j));
+    if (std::abs(raw.x) > 0.5 * d.length(0) || std::abs(raw.y) > 0.5 * d.length(1)) periodic[a] = periodic[b] = 1;
     const double f = std::sqrt(dot(c.force_on_i, c.force_on_i));
     size[a] += f, size[b] += f;
   }
-  out.record_mismatch = 0;
+  out.record_mismatch = out.periodic_record_mismatch = 0;
   for (int64_t q = 0; q < id; ++q) {
     const std::size_t n = sim.index_of(q), k = static_cast<std::size_t>(q);
     const Vec3d f = sim.particles().force(n), miss = f - sum[k];
     const double scale = std::max(size[k], std::sqrt(dot(f, f)));
     if (!sim.particles().is_free(n) || scale == 0) continue;
-    out.record_mismatch = std::max(out.record_mismatch, std::sqrt(dot(miss, miss)) / scale);
+    if (periodic[k])
+      out.periodic_record_mismatch = std::max(out.periodic_record_mismatch, std::sqrt(dot(miss, miss)));
+    else
+      out.record_mismatch = std::max(out.record_mismatch, std::sqrt(dot(miss, miss)) / scale);
   }
   out.solid_fraction = volume / (d.length(0) * d.length(1) * (nz - 1) * plane_gap);
   const auto& p = sim.particles();
@@ -191,6 +202,9 @@ TEST(Determinism, OneCallAndStepByStepAgree) {
     // The same additions in another order: a few ulps of the largest term, far below
     // what the forces change in one step of this sheared bed.
     EXPECT_LT(other->record_mismatch, 1e-12);
+    // The two sides of a periodic pair differ by kn times the ulps by which forming
+    // x_j + L first moves the overlap (measured: up to 1.2e-14 N per pair here).
+    EXPECT_LT(other->periodic_record_mismatch, 1e-13);
     ASSERT_EQ(together.contact_forces.size(), other->contact_forces.size());
     EXPECT_EQ(0, std::memcmp(together.contact_forces.data(), other->contact_forces.data(),
                              together.contact_forces.size() * sizeof(double)));

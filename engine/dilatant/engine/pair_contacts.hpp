@@ -20,10 +20,11 @@
 namespace dilatant {
 
 /// A touching pair's history keyed by particle ids, so it survives reordering, with
-/// its law constants (computed when it first touched).
+/// its law constants (computed when it first touched). shear is i's side, shear_j
+/// j's (its negation unless the pair crosses a periodic boundary, see pair_kernel.hpp).
 struct CarriedHistory {
   int64_t id_i, id_j;
-  Vec3d shear;
+  Vec3d shear, shear_j;
   double constants[max_pair_constants];
 };
 /// The carried histories in slot order, in the chunks they were collected in (joining
@@ -119,6 +120,7 @@ class PairContacts {
   /// Slot k as a pair that has not touched since the build.
   void clear_slot(std::size_t k, const NeighborList& nl, const ParticleStore& p, int constant_count) {
     shear_x_[k] = shear_y_[k] = shear_z_[k] = force_x_[k] = force_y_[k] = force_z_[k] = 0;
+    shear_jx_[k] = shear_jy_[k] = shear_jz_[k] = 0;
     j_side_[k] = JSide{};  // by column position: every one is cleared once
     flag_[k] = 0;
     for (int q = 0; q < constant_count; ++q) constants_[q][k] = 0;  // set on first touch
@@ -138,6 +140,9 @@ class PairContacts {
   AlignedVector<double> constants_[max_pair_constants];
   AlignedVector<double> friction_;
   AlignedVector<double> shear_x_, shear_y_, shear_z_;
+  // j's side of the history (PairStateView::shear_jx): -shear except for pairs that
+  // cross a periodic boundary, which LIGGGHTS evaluates from each side.
+  AlignedVector<double> shear_jx_, shear_jy_, shear_jz_;
   AlignedVector<uint8_t> flag_;
   AlignedVector<double> force_x_, force_y_, force_z_;  // on i, while touching (for output)
   // What particle j receives from pairs of earlier tasks, in the neighbour list's

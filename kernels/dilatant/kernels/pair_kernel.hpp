@@ -9,6 +9,18 @@
 //                         a block of contacts at a time, in contact order.
 // Both write per-slot or per-contact results only, never per-particle ones, so
 // ranges can run concurrently and the per-particle sums stay in a fixed order.
+//
+// Periodic images as LIGGGHTS 3.8 forms them with `newton off`: a pair that meets
+// across a periodic boundary is a pair with a ghost atom, x_j + s L (s = -1, 0, 1
+// per axis), so its branch vector is x_i - (x_j + s L), not (x_i - x_j) - s L;
+// and it is evaluated twice, once in each particle's list against the other's
+// ghost, each side with its own tangential history and applied to its own particle
+// only. The two sides differ by round-off, and in an overlap near zero round-off is
+// not small under Hertz: gamma_n, gamma_t ~ deltan^(1/4), so d gamma / gamma =
+// (1/4) d deltan / deltan, and an ulp of the coordinates (9e-19 m at 6 mm) in the
+// overlap of a pair touching down or lifting off (deltan ~ 1e-14 m) changes the
+// damping forces by 1e-5 of themselves. Pairs that do not cross a boundary are
+// evaluated once: their j side would be the exact negation of the i side.
 #include <cstddef>
 #include <cstdint>
 #include <algorithm>
@@ -43,6 +55,9 @@ struct PairStateView {
   const double* friction;   // per slot; null when every pair has uniform_friction
   double uniform_friction;
   double *shear_x, *shear_y, *shear_z;
+  // The j side's own history (see the top of this file): for a pair that crosses a
+  // periodic boundary, what LIGGGHTS keeps in j's list; for any other pair -shear.
+  double *shear_jx, *shear_jy, *shear_jz;
 };
 
 /// The compacted overlapping slots: slot index, its two particles and the geometry
@@ -59,7 +74,7 @@ struct TouchingList {
 /// sink's loop runs long.
 struct ContactForceBlock {
   static constexpr std::size_t size = 128;  // a multiple of two batches
-  enum Component { fx, fy, fz, tix, tiy, tiz, tjx, tjy, tjz, components };
+  enum Component { fx, fy, fz, tix, tiy, tiz, fjx, fjy, fjz, tjx, tjy, tjz, components };
   alignas(64) double f[components][size];
 };
 
@@ -75,11 +90,12 @@ DILATANT_KERNEL PairGeometry<T> pair_geometry(const PairParticleView& p, const M
   using L = simd::Lanes<T>;
   const typename L::SortedIndex si = L::sorted_index(i);  // a list's i are in row order
   PairGeometry<T> g;
-  g.d = {L::gather(p.x, si) - L::gather(p.x, j), L::gather(p.y, si) - L::gather(p.y, j),
-         L::gather(p.z, si) - L::gather(p.z, j)};
-  g.d.x = g.d.x - T(box.length[0]) * simd::nearest(g.d.x * T(box.inverse[0]));
-  g.d.y = g.d.y - T(box.length[1]) * simd::nearest(g.d.y * T(box.inverse[1]));
-  g.d.z = g.d.z - T(box.length[2]) * simd::nearest(g.d.z * T(box.inverse[2]));
+  const Vec3<T> xi{L::gather(p.x, si), L::gather(p.y, si), L::gather(p.z, si)};
+  const Vec3<T> xj{L::gather(p.x, j), L::gather(p.y, j), L::gather(p.z, j)};
+  // x_i - (x_j's ghost near x_i), as LIGGGHTS forms it; x_j - 0 is x_j exactly.
+  g.d.x = xi.x - (xj.x + T(box.length[0]) * simd::nearest((xi.x - xj.x) * T(box.inverse[0])));
+  g.d.y = xi.y - (xj.y + T(box.length[1]) * simd::nearest((xi.y - xj.y) * T(box.inverse[1])));
+  g.d.z = xi.z - (xj.z + T(box.length[2]) * simd::nearest((xi.z - xj.z) * T(box.inverse[2])));
   g.ri = L::gather(p.radius, si);
   g.rj = L::gather(p.radius, j);
   g.rsq = dot(g.d, g.d);
@@ -233,22 +249,85 @@ DILATANT_KERNEL void commit_contacts(const PairStateView& st, const TouchingList
     L::scatter(st.shear_z, t.slot + c, b.shear.z);
   }
   const ContactForces<T>& f = b.forces;
+  // The j side as the negation of the i side; mirror_periodic_contacts replaces it
+  // for the pairs that cross a periodic boundary.
+  const Vec3<T> fj = -f.force;
   const T* parts[ContactForceBlock::components] = {&f.force.x,    &f.force.y,    &f.force.z,
                                                    &f.torque_i.x, &f.torque_i.y, &f.torque_i.z,
+                                                   &fj.x,         &fj.y,         &fj.z,
                                                    &f.torque_j.x, &f.torque_j.y, &f.torque_j.z};
   for (int k = 0; k < ContactForceBlock::components; ++k) L::store(block.f[k] + q, *parts[k]);
 }
 
+/// The j sides of contacts [first, end) of a block (entries from 0): a contact that
+/// crosses a periodic boundary is evaluated again from j, against i's ghost, with
+/// the j side's own history, and its j force and torque in the block replaced; for
+/// the others the j history is set to -shear. Scalar in both kernels (the SIMD and
+/// scalar ones agree bit for bit), after commit_contacts wrote the i histories.
+template <class Law>
+inline void mirror_periodic_contacts(const ContactSettings& s, const PairParticleView& p, const PairStateView& st,
+                                     const MinimumImage& box, const TouchingList& t, std::size_t first,
+                                     std::size_t end, ContactForceBlock& block, double dt, bool update_history) {
+  using B = ContactForceBlock;
+  for (std::size_t c = first; c < end; ++c) {
+    const auto i = static_cast<std::size_t>(t.i[c]);
+    const auto j = static_cast<std::size_t>(t.j[c]);
+    const auto k = static_cast<std::size_t>(t.slot[c]);
+    const Vec3<double> xi{p.x[i], p.y[i], p.z[i]};
+    const Vec3<double> xj{p.x[j], p.y[j], p.z[j]};
+    // The image as pair_geometry finds it: s = 0 on every axis for a pair within the box.
+    const Vec3<double> s_ij{simd::nearest((xi.x - xj.x) * box.inverse[0]),
+                            simd::nearest((xi.y - xj.y) * box.inverse[1]),
+                            simd::nearest((xi.z - xj.z) * box.inverse[2])};
+    if (s_ij.x == 0 && s_ij.y == 0 && s_ij.z == 0) {
+      if (update_history) {
+        st.shear_jx[k] = -st.shear_x[k], st.shear_jy[k] = -st.shear_y[k], st.shear_jz[k] = -st.shear_z[k];
+      }
+      continue;
+    }
+    const std::size_t q = c - first;
+    // x_j - (x_i's ghost near x_j) = x_j - (x_i - s L).
+    const Vec3<double> d{xj.x - (xi.x - box.length[0] * s_ij.x), xj.y - (xi.y - box.length[1] * s_ij.y),
+                         xj.z - (xi.z - box.length[2] * s_ij.z)};
+    const double rsq = dot(d, d);
+    const double ri = p.radius[i], rj = p.radius[j];
+    const double rsum = rj + ri;
+    if (!(rsq < rsum * rsum)) {  // touching as seen from i only (an overlap within round-off of 0)
+      block.f[B::fjx][q] = block.f[B::fjy][q] = block.f[B::fjz][q] = 0;
+      block.f[B::tjx][q] = block.f[B::tjy][q] = block.f[B::tjz][q] = 0;
+      continue;
+    }
+    const double r = std::sqrt(rsq);
+    ContactKinematics<double> kin;
+    kin.en = (1.0 / r) * d;
+    kin.deltan = rsum - r;
+    kin.vr = {p.vx[j] - p.vx[i], p.vy[j] - p.vy[i], p.vz[j] - p.vz[i]};
+    kin.wi = {p.wx[j], p.wy[j], p.wz[j]};
+    kin.wj = {p.wx[i], p.wy[i], p.wz[i]};
+    kin.cri = rj - 0.5 * kin.deltan;
+    kin.crj = ri - 0.5 * kin.deltan;
+    double cst[max_pair_constants];
+    for (int n = 0; n < Law::constant_count; ++n) cst[n] = st.constants[n][k];
+    const double mu = st.friction ? st.friction[k] : st.uniform_friction;
+    Vec3<double> shear{st.shear_jx[k], st.shear_jy[k], st.shear_jz[k]};
+    const ContactForces<double> f = contact_response<Law, double>(s, cst, mu, kin, shear, dt, update_history);
+    if (update_history) st.shear_jx[k] = shear.x, st.shear_jy[k] = shear.y, st.shear_jz[k] = shear.z;
+    block.f[B::fjx][q] = f.force.x, block.f[B::fjy][q] = f.force.y, block.f[B::fjz][q] = f.force.z;
+    block.f[B::tjx][q] = f.torque_i.x, block.f[B::tjy][q] = f.torque_i.y, block.f[B::tjz][q] = f.torque_i.z;
+  }
+}
+
 /// The contact law on touching contacts [0, count), a block at a time: pairs of full
 /// SIMD batches, then the block's remainder with the scalar reference (the two agree
-/// bit for bit; tests check it). sink(first, n, block) receives the forces of contacts
+/// bit for bit; tests check it), then the j sides of the periodic ones
+/// (mirror_periodic_contacts). sink(first, n, block) receives the forces of contacts
 /// [first, first + n), for the blocks in order. Returns the first contact whose overlap
 /// exceeds max_overlap times the smaller radius (a blow-up), or -1: checked on every
 /// contact at every step, for the price of a compare per batch.
 template <class Law, bool UseSimd, class Sink>
 inline int64_t touching_pair_forces(const ContactSettings& s, const PairParticleView& p, const PairStateView& st,
-                                    const TouchingList& t, std::size_t count, Sink& sink, double dt,
-                                    bool update_history, double max_overlap) {
+                                    const MinimumImage& box, const TouchingList& t, std::size_t count, Sink& sink,
+                                    double dt, bool update_history, double max_overlap) {
   int64_t first_too_deep = -1;
   auto note = [&](std::size_t c, unsigned deep) {
     if (deep && first_too_deep < 0) first_too_deep = static_cast<int64_t>(c) + __builtin_ctz(deep);
@@ -279,6 +358,7 @@ inline int64_t touching_pair_forces(const ContactSettings& s, const PairParticle
       commit_contacts(st, t, c, a, block, c - first, update_history);
       note(c, a.too_deep);
     }
+    mirror_periodic_contacts<Law>(s, p, st, box, t, first, end, block, dt, update_history);
     sink(first, end - first, block);
   }
   return first_too_deep;
