@@ -20,8 +20,10 @@ const std::string data_dir = DILATANT_TEST_DATA_DIR "/liggghts/";
 constexpr double mean_diameter = 0.8e-3;  // m
 
 // The reference.in set-up: periodic 6 x 6 mm in x and y, bounded 0..12 mm in z,
-// Table 1 hooke, bottom plane sliding at 0.5 m/s in x, top plane at rest, gravity.
-Simulation make_simulation(const DumpFrame& initial, HistoryMode history) {
+// Table 1 hooke (hertz/reference.in: hertz with tangential damping), bottom plane
+// sliding at 0.5 m/s in x, top plane at rest, gravity.
+Simulation make_simulation(const DumpFrame& initial, HistoryMode history,
+                           ContactModel model = ContactModel::hooke, bool tangential_damping = false) {
   Domain d;
   d.lo = {0, 0, 0};
   d.hi = {0.006, 0.006, 0.012};
@@ -31,6 +33,8 @@ Simulation make_simulation(const DumpFrame& initial, HistoryMode history) {
   s.skin = 1e-4;
   s.gravity = {0, 0, -9.81};
   s.contact.history = history;
+  s.model = model;
+  s.contact.tangential_damping = tangential_damping;
   Material m;  // Table 1
   Simulation sim(d, {m}, s);
   for (const DumpParticle& p : initial.particles) {
@@ -133,6 +137,27 @@ TEST(LiggghtsAgreement, WallStartsSlidingUnderBed) {
   EXPECT_LT(max_position_error(sim, read_dump(data_dir + "onset/step380.dump")), agreement);
   sim.run(120);
   EXPECT_LT(max_position_error(sim, read_dump(data_dir + "onset/final.dump")), agreement);
+}
+
+// Model hertz with LIGGGHTS's default tangential damping (hertz/reference.in), from
+// the onset state: the bed, settled under hooke, is at rest when the plane starts
+// sliding. Contacts touch down and lift off throughout, and there Hertz amplifies
+// round-off: gamma_n, gamma_t ~ deltan^(1/4), so an ulp of the coordinates (9e-19 m)
+// in a new contact's overlap (deltan ~ 1e-14 m) changes its damping forces by 1e-5
+// of themselves. Pairs across a periodic boundary must then be formed and evaluated as
+// LIGGGHTS does with newton off (pair_kernel.hpp): with a single minimum-image
+// evaluation the step-500 states differed by 2.1e-13 m (2.6e-10 d), and the set-up
+// forces of 46 particles by up to 5e-15 N (now 3e-20 N: summation order). Measured now:
+// 8.6e-17 m (1.07e-13 d), which is LIGGGHTS against itself on 1 and 2 ranks for this
+// case: 8.6e-17 m with the domain split in x, 3.8e-17 m split in y (hertz/stats.txt).
+// The bound is 10 times that.
+constexpr double hertz_round_off = 1e-12 * mean_diameter;  // 8e-16 m
+
+TEST(LiggghtsAgreement, HertzWallStartsSlidingUnderBed) {
+  const DumpFrame initial = read_dump(data_dir + "onset/initial.dump");
+  Simulation sim = make_simulation(initial, HistoryMode::keep_until_rebuild, ContactModel::hertz, true);
+  sim.run(500);
+  EXPECT_LT(max_position_error(sim, read_dump(data_dir + "hertz/final.dump")), hertz_round_off);
 }
 
 }  // namespace
