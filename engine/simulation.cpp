@@ -339,8 +339,9 @@ namespace dilatant {
 
 namespace {
 constexpr uint64_t checkpoint_magic = 0x544b43544e414c49ULL;  // "ILANTCKT"
-// 2: walls through a candidate list; 3: the force task plan rebuilt on load, not stored
-constexpr uint32_t checkpoint_version = 3;
+// 2: walls through a candidate list; 3: the force task plan rebuilt on load, not stored;
+// 4: the j-side histories of pairs across a periodic boundary
+constexpr uint32_t checkpoint_version = 4;
 }  // namespace
 
 void Simulation::save_checkpoint(const std::string& path) const {
