@@ -14,11 +14,11 @@ CarriedHistories PairContacts::touching_histories(const NeighborList& nl, const 
   sched.for_chunks(size(), chunk, [&](std::size_t begin, std::size_t end) {
     std::vector<CarriedHistory>& out = parts[begin / chunk];
     for (std::size_t k = begin; k < end; ++k) {
-      if (!touching(k) && !(keep_separated && (shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0 ||
-                                               shear_jx_[k] != 0 || shear_jy_[k] != 0 || shear_jz_[k] != 0)))
-        continue;
+      const bool sheared = shear_x_[k] != 0 || shear_y_[k] != 0 || shear_z_[k] != 0 ||
+                           (two_sided_ && (shear_jx_[k] != 0 || shear_jy_[k] != 0 || shear_jz_[k] != 0));
+      if (!touching(k) && !(keep_separated && sheared)) continue;
       const auto a = static_cast<std::size_t>(nl.i()[k]), b = static_cast<std::size_t>(nl.j()[k]);
-      CarriedHistory h{p.id[a], p.id[b], shear(k), {shear_jx_[k], shear_jy_[k], shear_jz_[k]}, {}};
+      CarriedHistory h{p.id[a], p.id[b], shear(k), shear_j(k), {}};
       for (int q = 0; q < max_pair_constants; ++q) {
         const AlignedVector<double>& c = constants_[static_cast<std::size_t>(q)];
         h.constants[q] = c.empty() ? 0.0 : c[k];  // a law uses the first constant_count
@@ -93,8 +93,9 @@ void PairContacts::set_law_constants(std::size_t k, const NeighborList& nl, cons
 
 int PairContacts::size_state(std::size_t n, const ForceSettings& s) {
   // Sized without copying or zeroing (the caller sets every slot).
-  for (auto* v : {&shear_x_, &shear_y_, &shear_z_, &shear_jx_, &shear_jy_, &shear_jz_, &force_x_, &force_y_, &force_z_})
-    size_for_slots(*v, n);
+  for (auto* v : {&shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) size_for_slots(*v, n);
+  two_sided_ = s.two_sided_periodic_pairs;
+  for (auto* v : {&shear_jx_, &shear_jy_, &shear_jz_}) size_for_slots(*v, two_sided_ ? n : 0);
   // One material: one friction for every pair, and no per-slot array to fill and read.
   size_for_slots(friction_, material_count_ > 1 ? n : 0);
   size_for_slots(j_side_, n);
@@ -132,10 +133,10 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
         const bool carried =
             old_flag[old] != 0 ||
             (keep_separated && (old_shear_x[old] != 0 || old_shear_y[old] != 0 || old_shear_z[old] != 0 ||
-                                old_shear_jx[old] != 0 || old_shear_jy[old] != 0 || old_shear_jz[old] != 0));
+                                (two_sided_ && (old_shear_jx[old] != 0 || old_shear_jy[old] != 0 || old_shear_jz[old] != 0))));
         if (!carried || (keep_separated && !detail::overlaps(pv, box, i, j, k))) continue;
         shear_x_[k] = old_shear_x[old], shear_y_[k] = old_shear_y[old], shear_z_[k] = old_shear_z[old];
-        shear_jx_[k] = old_shear_jx[old], shear_jy_[k] = old_shear_jy[old], shear_jz_[k] = old_shear_jz[old];
+        if (two_sided_) shear_jx_[k] = old_shear_jx[old], shear_jy_[k] = old_shear_jy[old], shear_jz_[k] = old_shear_jz[old];
         for (int q = 0; q < constant_count; ++q) constants_[q][k] = old_constants[q][old];
         flag_[k] = 1;
       }
@@ -176,7 +177,7 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
       const Vec3d& si = same_order ? h.shear : h.shear_j;
       const Vec3d& sj = same_order ? h.shear_j : h.shear;
       shear_x_[kk] = si.x, shear_y_[kk] = si.y, shear_z_[kk] = si.z;
-      shear_jx_[kk] = sj.x, shear_jy_[kk] = sj.y, shear_jz_[kk] = sj.z;
+      if (two_sided_) shear_jx_[kk] = sj.x, shear_jy_[kk] = sj.y, shear_jz_[kk] = sj.z;
       for (int q = 0; q < constant_count; ++q) constants_[q][kk] = h.constants[q];
       flag_[kk] = 1;
     }
@@ -192,8 +193,12 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
   sv.friction = material_count_ > 1 ? friction_.data() : nullptr;
   sv.uniform_friction = materials_.empty() ? 0.0 : materials_.front().friction;
   sv.shear_x = shear_x_.data(), sv.shear_y = shear_y_.data(), sv.shear_z = shear_z_.data();
-  sv.shear_jx = shear_jx_.data(), sv.shear_jy = shear_jy_.data(), sv.shear_jz = shear_jz_.data();
+  // Null unless two-sided: then the kernel evaluates every pair once (pair_kernel.hpp).
+  sv.shear_jx = two_sided_ ? shear_jx_.data() : nullptr;
+  sv.shear_jy = two_sided_ ? shear_jy_.data() : nullptr;
+  sv.shear_jz = two_sided_ ? shear_jz_.data() : nullptr;
   const bool zero_separated = s.contact.history == HistoryMode::zero_on_separation;
+  const bool two_sided = two_sided_;
   const std::size_t tasks = plan.task_count();
   const int32_t *li = nl.i(), *lj = nl.j(), *column_of_slot = nl.column_of_slot();
   std::vector<int64_t> too_deep(tasks, -1);
@@ -218,7 +223,8 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
         const auto k = static_cast<std::size_t>(w.separated[q]);
         j_side_[static_cast<std::size_t>(column_of_slot[k])] = JSide{};
         if (zero_separated && update_history)
-          shear_x_[k] = shear_y_[k] = shear_z_[k] = shear_jx_[k] = shear_jy_[k] = shear_jz_[k] = 0;
+          shear_x_[k] = shear_y_[k] = shear_z_[k] = 0;
+        if (zero_separated && update_history && two_sided_) shear_jx_[k] = shear_jy_[k] = shear_jz_[k] = 0;
       }
       // Sums onto this task's particles, in contact (slot) order: i's own row comes
       // after the rows where it is j. A j beyond the task is left for add_remote_as_j.
@@ -240,11 +246,16 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
             const auto j = static_cast<std::size_t>(t.j[c]);
             if (j < pb) {
               double* sj = sum + 8 * (j - pa);
-              sj[0] += b.f[B::fjx][q], sj[1] += b.f[B::fjy][q], sj[2] += b.f[B::fjz][q];
+              if (two_sided)
+                sj[0] += b.f[B::fjx][q], sj[1] += b.f[B::fjy][q], sj[2] += b.f[B::fjz][q];
+              else
+                sj[0] -= fx, sj[1] -= fy, sj[2] -= fz;
               sj[3] += b.f[B::tjx][q], sj[4] += b.f[B::tjy][q], sj[5] += b.f[B::tjz][q];
             } else {
-              j_side_[static_cast<std::size_t>(column_of_slot[k])] = {
-                  {b.f[B::fjx][q], b.f[B::fjy][q], b.f[B::fjz][q]}, {b.f[B::tjx][q], b.f[B::tjy][q], b.f[B::tjz][q]}};
+              const double jx = two_sided ? b.f[B::fjx][q] : -fx, jy = two_sided ? b.f[B::fjy][q] : -fy,
+                           jz = two_sided ? b.f[B::fjz][q] : -fz;
+              j_side_[static_cast<std::size_t>(column_of_slot[k])] = {{jx, jy, jz},
+                                                                      {b.f[B::tjx][q], b.f[B::tjy][q], b.f[B::tjz][q]}};
             }
           }
         };

@@ -49,6 +49,9 @@ void add_common_keys(Config& c) {
   c.add_bool("contact.limit_force", false, "clip the normal force at zero (LIGGGHTS limitForce)");
   c.add_text("contact.history", "zero_on_separation", "tangential history of a pair that separates",
              {"zero_on_separation", "keep_until_rebuild"});
+  c.add_bool("contact.two_sided_periodic_pairs", false,
+             "evaluate pairs across a periodic boundary from both sides, as LIGGGHTS 3.8 does with newton off "
+             "(agreement to its round-off under hertz; slower)");
 
   c.add_real("numerics.timestep", 1e-6, "s", "timestep", Range::positive());
   c.add_real("numerics.skin", 1e-4, "m", "neighbour-list skin", Range::positive());
@@ -94,6 +97,7 @@ RunParameters derive_run_parameters(const Config& c) {
   s.contact.characteristic_velocity = c.real("contact.characteristic_velocity");
   s.contact.tangential_damping = c.boolean("contact.tangential_damping");
   s.contact.limit_force = c.boolean("contact.limit_force");
+  s.two_sided_periodic_pairs = c.boolean("contact.two_sided_periodic_pairs");
   s.contact.history = c.text("contact.history") == "keep_until_rebuild" ? HistoryMode::keep_until_rebuild
                                                                         : HistoryMode::zero_on_separation;
 

@@ -169,7 +169,8 @@ struct State {
   std::vector<double> bytes;  // x, v, w by id
 };
 
-State dense_run(bool use_simd, dilatant::ContactModel model, dilatant::HistoryMode history, int threads) {
+State dense_run(bool use_simd, dilatant::ContactModel model, dilatant::HistoryMode history, int threads,
+                bool two_sided = false) {
   // 600 particles, radii 0.32-0.48 mm, on a jittered 1 mm lattice in a periodic
   // 10 x 10 x 6 mm box with random velocities of up to 1 m/s: dense enough for
   // frequent collisions and a few multi-contact clusters, small enough to be quick.
@@ -183,6 +184,7 @@ State dense_run(bool use_simd, dilatant::ContactModel model, dilatant::HistoryMo
   s.contact.history = history;
   s.use_simd = use_simd;
   s.threads = threads;
+  s.two_sided_periodic_pairs = two_sided;
   dilatant::Simulation sim(d, {dtest::table1()}, s);
   int64_t id = 0;
   for (int ix = 0; ix < 10; ++ix)
@@ -224,6 +226,15 @@ TEST(SimdScalar, WholeRunBitwise) {
       const State vector = dense_run(true, model, history, 1);
       EXPECT_TRUE(same_bytes(scalar, vector));
     }
+  // Periodic pairs evaluated from both sides (LIGGGHTS newton off), on 1 and 2 threads.
+  for (auto model : {dilatant::ContactModel::hooke, dilatant::ContactModel::hertz}) {
+    SCOPED_TRACE(std::string(dilatant::name_of(model)) + " two-sided periodic pairs");
+    const auto keep = dilatant::HistoryMode::keep_until_rebuild;
+    const State scalar = dense_run(false, model, keep, 1, true);
+    EXPECT_TRUE(same_bytes(scalar, dense_run(true, model, keep, 1, true)));
+    EXPECT_TRUE(same_bytes(scalar, dense_run(true, model, keep, 2, true)));
+    EXPECT_FALSE(same_bytes(scalar, dense_run(false, model, keep, 1, false))) << "the two sides should differ";
+  }
 }
 
 }  // namespace

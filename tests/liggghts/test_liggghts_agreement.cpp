@@ -3,6 +3,8 @@
 // state, with the same model, walls, gravity, timestep, skin and history rule.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -23,7 +25,8 @@ constexpr double mean_diameter = 0.8e-3;  // m
 // Table 1 hooke (hertz/reference.in: hertz with tangential damping), bottom plane
 // sliding at 0.5 m/s in x, top plane at rest, gravity.
 Simulation make_simulation(const DumpFrame& initial, HistoryMode history,
-                           ContactModel model = ContactModel::hooke, bool tangential_damping = false) {
+                           ContactModel model = ContactModel::hooke, bool tangential_damping = false,
+                           bool two_sided_periodic_pairs = false) {
   Domain d;
   d.lo = {0, 0, 0};
   d.hi = {0.006, 0.006, 0.012};
@@ -35,6 +38,7 @@ Simulation make_simulation(const DumpFrame& initial, HistoryMode history,
   s.contact.history = history;
   s.model = model;
   s.contact.tangential_damping = tangential_damping;
+  s.two_sided_periodic_pairs = two_sided_periodic_pairs;
   Material m;  // Table 1
   Simulation sim(d, {m}, s);
   for (const DumpParticle& p : initial.particles) {
@@ -145,8 +149,8 @@ TEST(LiggghtsAgreement, WallStartsSlidingUnderBed) {
 // round-off: gamma_n, gamma_t ~ deltan^(1/4), so an ulp of the coordinates (9e-19 m)
 // in a new contact's overlap (deltan ~ 1e-14 m) changes its damping forces by 1e-5
 // of themselves. Pairs across a periodic boundary must then be formed and evaluated as
-// LIGGGHTS does with newton off (pair_kernel.hpp): with a single minimum-image
-// evaluation the step-500 states differed by 2.1e-13 m (2.6e-10 d), and the set-up
+// LIGGGHTS does with newton off (pair_kernel.hpp, two_sided_periodic_pairs): with a
+// single minimum-image evaluation the step-500 states differed by 2.1e-13 m (2.6e-10 d), and the set-up
 // forces of 46 particles by up to 5e-15 N (now 3e-20 N: summation order). Measured now:
 // 8.6e-17 m (1.07e-13 d), which is LIGGGHTS against itself on 1 and 2 ranks for this
 // case: 8.6e-17 m with the domain split in x, 3.8e-17 m split in y (hertz/stats.txt).
@@ -155,9 +159,23 @@ constexpr double hertz_round_off = 1e-12 * mean_diameter;  // 8e-16 m
 
 TEST(LiggghtsAgreement, HertzWallStartsSlidingUnderBed) {
   const DumpFrame initial = read_dump(data_dir + "onset/initial.dump");
-  Simulation sim = make_simulation(initial, HistoryMode::keep_until_rebuild, ContactModel::hertz, true);
+  Simulation sim = make_simulation(initial, HistoryMode::keep_until_rebuild, ContactModel::hertz, true, true);
   sim.run(500);
   EXPECT_LT(max_position_error(sim, read_dump(data_dir + "hertz/final.dump")), hertz_round_off);
+}
+
+// The default, one evaluation per pair (j receives exactly -F_i), on the same case:
+// the periodic pairs' two sides differ from LIGGGHTS's by round-off that Hertz
+// amplifies as above, so the states part by a few 1e-10 d in 500 steps (measured
+// 2.1e-10 d, 1.7e-13 m). The bound, 1e-9 d, holds the default to that level: a
+// difference in the physics (a formula, a missing term) shows at 1e-6 d or more.
+TEST(LiggghtsAgreement, HertzOneSidedPeriodicPairsWithinAmplifiedRoundOff) {
+  const DumpFrame initial = read_dump(data_dir + "onset/initial.dump");
+  Simulation sim = make_simulation(initial, HistoryMode::keep_until_rebuild, ContactModel::hertz, true, false);
+  sim.run(500);
+  const double error = max_position_error(sim, read_dump(data_dir + "hertz/final.dump"));
+  std::printf("hertz, one-sided periodic pairs: %.3g d\n", error / mean_diameter);
+  EXPECT_LT(error, 1e-9 * mean_diameter);
 }
 
 }  // namespace

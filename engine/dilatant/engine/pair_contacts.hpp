@@ -104,6 +104,11 @@ class PairContacts {
   /// Force on i of a touching slot (N), as of the last compute with record_forces.
   Vec3d force(std::size_t k) const { return {force_x_[k], force_y_[k], force_z_[k]}; }
   Vec3d shear(std::size_t k) const { return {shear_x_[k], shear_y_[k], shear_z_[k]}; }
+  /// j's side of the history: its own for a two-sided periodic pair, else -shear(k).
+  Vec3d shear_j(std::size_t k) const {
+    return two_sided_ ? Vec3d{shear_jx_[k], shear_jy_[k], shear_jz_[k]}
+                      : Vec3d{-shear_x_[k], -shear_y_[k], -shear_z_[k]};
+  }
 
  private:
   /// Sizes the per-slot state for n slots, contents left to the caller; returns the
@@ -112,7 +117,7 @@ class PairContacts {
   /// Slot k as a pair that has not touched since the build.
   void clear_slot(std::size_t k, const NeighborList& nl, const ParticleStore& p, int constant_count) {
     shear_x_[k] = shear_y_[k] = shear_z_[k] = force_x_[k] = force_y_[k] = force_z_[k] = 0;
-    shear_jx_[k] = shear_jy_[k] = shear_jz_[k] = 0;
+    if (two_sided_) shear_jx_[k] = shear_jy_[k] = shear_jz_[k] = 0;
     j_side_[k] = JSide{};  // by column position: every one is cleared once
     flag_[k] = 0;
     for (int q = 0; q < constant_count; ++q) constants_[q][k] = 0;  // set on first touch
@@ -134,7 +139,8 @@ class PairContacts {
   AlignedVector<double> shear_x_, shear_y_, shear_z_;
   // j's side of the history (PairStateView::shear_jx): -shear except for pairs that
   // cross a periodic boundary, which LIGGGHTS evaluates from each side.
-  AlignedVector<double> shear_jx_, shear_jy_, shear_jz_;
+  AlignedVector<double> shear_jx_, shear_jy_, shear_jz_;  // empty unless two-sided
+  bool two_sided_ = false;  // ForceSettings::two_sided_periodic_pairs, as of the last sizing
   AlignedVector<uint8_t> flag_;
   AlignedVector<double> force_x_, force_y_, force_z_;  // on i, while touching (for output)
   // What particle j receives from pairs of earlier tasks, in the neighbour list's

@@ -13,9 +13,9 @@
 // Periodic images as LIGGGHTS 3.8 forms them with `newton off`: a pair that meets
 // across a periodic boundary is a pair with a ghost atom, x_j + s L (s = -1, 0, 1
 // per axis), so its branch vector is x_i - (x_j + s L), not (x_i - x_j) - s L;
-// and it is evaluated twice, once in each particle's list against the other's
-// ghost, each side with its own tangential history and applied to its own particle
-// only. The two sides differ by round-off, and in an overlap near zero round-off is
+// and, with ForceSettings::two_sided_periodic_pairs (PairStateView::shear_jx set), it
+// is evaluated twice, once in each particle's list against the other's ghost, each
+// side with its own tangential history and applied to its own particle only. The two sides differ by round-off, and in an overlap near zero round-off is
 // not small under Hertz: gamma_n, gamma_t ~ deltan^(1/4), so d gamma / gamma =
 // (1/4) d deltan / deltan, and an ulp of the coordinates (9e-19 m at 6 mm) in the
 // overlap of a pair touching down or lifting off (deltan ~ 1e-14 m) changes the
@@ -57,6 +57,7 @@ struct PairStateView {
   double *shear_x, *shear_y, *shear_z;
   // The j side's own history (see the top of this file): for a pair that crosses a
   // periodic boundary, what LIGGGHTS keeps in j's list; for any other pair -shear.
+  // Null: every pair is evaluated once, and j receives -F_i.
   double *shear_jx, *shear_jy, *shear_jz;
 };
 
@@ -74,7 +75,7 @@ struct TouchingList {
 /// sink's loop runs long.
 struct ContactForceBlock {
   static constexpr std::size_t size = 128;  // a multiple of two batches
-  enum Component { fx, fy, fz, tix, tiy, tiz, fjx, fjy, fjz, tjx, tjy, tjz, components };
+  enum Component { fx, fy, fz, tix, tiy, tiz, fjx, fjy, fjz, tjx, tjy, tjz, components };  // fj*: two-sided only
   alignas(64) double f[components][size];
 };
 
@@ -249,14 +250,20 @@ DILATANT_KERNEL void commit_contacts(const PairStateView& st, const TouchingList
     L::scatter(st.shear_z, t.slot + c, b.shear.z);
   }
   const ContactForces<T>& f = b.forces;
-  // The j side as the negation of the i side; mirror_periodic_contacts replaces it
-  // for the pairs that cross a periodic boundary.
-  const Vec3<T> fj = -f.force;
-  const T* parts[ContactForceBlock::components] = {&f.force.x,    &f.force.y,    &f.force.z,
-                                                   &f.torque_i.x, &f.torque_i.y, &f.torque_i.z,
-                                                   &fj.x,         &fj.y,         &fj.z,
-                                                   &f.torque_j.x, &f.torque_j.y, &f.torque_j.z};
-  for (int k = 0; k < ContactForceBlock::components; ++k) L::store(block.f[k] + q, *parts[k]);
+  const T* parts[] = {&f.force.x, &f.force.y, &f.force.z, &f.torque_i.x, &f.torque_i.y, &f.torque_i.z,
+                      &f.torque_j.x, &f.torque_j.y, &f.torque_j.z};
+  const ContactForceBlock::Component at[] = {ContactForceBlock::fx,  ContactForceBlock::fy,  ContactForceBlock::fz,
+                                             ContactForceBlock::tix, ContactForceBlock::tiy, ContactForceBlock::tiz,
+                                             ContactForceBlock::tjx, ContactForceBlock::tjy, ContactForceBlock::tjz};
+  for (int k = 0; k < 9; ++k) L::store(block.f[at[k]] + q, *parts[k]);
+  // Two-sided periodic pairs: j's force, the negation of i's (an exact sign flip, as
+  // for T = double) until mirror_periodic_contacts replaces it for the pairs that
+  // cross a periodic boundary. One-sided, the sink takes -F_i itself.
+  if (st.shear_jx) {
+    L::store(block.f[ContactForceBlock::fjx] + q, negated(f.force.x));
+    L::store(block.f[ContactForceBlock::fjy] + q, negated(f.force.y));
+    L::store(block.f[ContactForceBlock::fjz] + q, negated(f.force.z));
+  }
 }
 
 /// The j sides of contacts [first, end) of a block (entries from 0): a contact that
@@ -358,7 +365,7 @@ inline int64_t touching_pair_forces(const ContactSettings& s, const PairParticle
       commit_contacts(st, t, c, a, block, c - first, update_history);
       note(c, a.too_deep);
     }
-    mirror_periodic_contacts<Law>(s, p, st, box, t, first, end, block, dt, update_history);
+    if (st.shear_jx) mirror_periodic_contacts<Law>(s, p, st, box, t, first, end, block, dt, update_history);
     sink(first, end - first, block);
   }
   return first_too_deep;
