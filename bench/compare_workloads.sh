@@ -131,12 +131,12 @@ run_dilatant() {  # $1 workload, $2 threads, $3 round
             --set box.import_data="$WORK/box.data" --set 'box.periodic=[true,true,false]' \
             --set box.bounded_axis_walls=false \
             --set "box.walls=[{point=[0,0,$ZLO],normal=[0,0,1]},{point=[0,0,$ZHI],normal=[0,0,1],velocity=[1,0,0]}]" \
-            --set 'box.gravity=[0,0,-9.81]' --set run.frame_every=1.0 --set box.export= \
+            --set 'box.gravity=[0,0,-9.81]' --set run.frame_every=1.0 --set contact.history=keep_until_rebuild --set box.export= \
             > "$WORK/dil.$w.$t.$r.out" 2>&1 || { log "dilatant-box failed:"; tail -20 "$WORK/dil.$w.$t.$r.out" >&2; return 1; }
     else
         steps=$HOPPER_STEPS
         "$BUILD/scenarios/dilatant-hopper" --out "$out" --overwrite --quiet --threads "$t" --steps "$steps" \
-            --set hopper.import_data="$WORK/hopper.data" --set run.frame_every=1.0 \
+            --set hopper.import_data="$WORK/hopper.data" --set run.frame_every=1.0 --set contact.history=keep_until_rebuild \
             > "$WORK/dil.$w.$t.$r.out" 2>&1 || { log "dilatant-hopper failed:"; tail -20 "$WORK/dil.$w.$t.$r.out" >&2; return 1; }
     fi
     t1=$(now)
