@@ -100,7 +100,7 @@ int PairContacts::size_state(std::size_t n, const ForceSettings& s) {
   size_for_slots(friction_, material_count_ > 1 ? n : 0);
   size_for_slots(j_side_, n);
   size_for_slots(flag_, n);
-  const int constant_count = with_contact_law(s.model, [](auto law) { return decltype(law)::constant_count; });
+  const int constant_count = with_contact_law(s.model, [](auto law) { return static_cast<int>(decltype(law)::constant_count); });
   for (int c = 0; c < max_pair_constants; ++c) size_for_slots(constants_[c], c < constant_count ? n : 0);
   return constant_count;
 }

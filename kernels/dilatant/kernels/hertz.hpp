@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "dilatant/kernels/contact_settings.hpp"
+#include "dilatant/kernels/law_constants.hpp"
 #include "dilatant/kernels/material.hpp"
 #include "dilatant/kernels/normal_response.hpp"
 #include "dilatant/kernels/simd.hpp"
@@ -13,23 +14,29 @@ namespace dilatant {
 
 struct Hertz {
   static constexpr const char* name = "hertz";
-  static constexpr int constant_count = 5;  // R*, m*, Y*, G*, beta
+  /// What is fixed for a pair, by its place in Constants: R*, m*, Y*, G*, beta.
+  enum Constant : int { effective_radius, effective_mass, effective_youngs, effective_shear, damping_beta,
+                        constant_count };
+  static_assert(constant_count <= max_pair_constants, "a law's constants must fit a pair slot");
   using Constants = std::array<double, constant_count>;
 
   static Constants pair_constants(const ContactSettings&, const MaterialPair& m, double reff, double meff) {
     const double pi = 3.14159265358979323846;
     const double loge = std::log(m.restitution);
     const double beta = loge / std::sqrt(loge * loge + pi * pi);
-    return {reff, meff, m.effective_youngs, m.effective_shear, beta};
+    Constants c{};
+    c[effective_radius] = reff, c[effective_mass] = meff;
+    c[effective_youngs] = m.effective_youngs, c[effective_shear] = m.effective_shear, c[damping_beta] = beta;
+    return c;
   }
 
   template <class T>
   DILATANT_KERNEL static NormalResponse<T> normal(const ContactSettings& s, const T* c, const T& deltan, const T& vn) {
-    const T& reff = c[0];
-    const T& meff = c[1];
-    const T& yeff = c[2];
-    const T& geff = c[3];
-    const T& beta = c[4];
+    const T& reff = c[effective_radius];
+    const T& meff = c[effective_mass];
+    const T& yeff = c[effective_youngs];
+    const T& geff = c[effective_shear];
+    const T& beta = c[damping_beta];
     const T zero(0.0);
     // Lanes that do not touch have deltan < 0; clamp so their (discarded) values stay finite.
     const T a = simd::sqrt(reff * simd::max(deltan, zero));

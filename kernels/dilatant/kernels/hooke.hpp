@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dilatant/kernels/contact_settings.hpp"
+#include "dilatant/kernels/law_constants.hpp"
 #include "dilatant/kernels/material.hpp"
 #include "dilatant/kernels/normal_response.hpp"
 #include "dilatant/kernels/simd.hpp"
@@ -12,7 +13,9 @@ namespace dilatant {
 
 struct Hooke {
   static constexpr const char* name = "hooke";
-  static constexpr int constant_count = 2;  // kn, gamma_n: fixed for a pair
+  /// What is fixed for a pair, by its place in Constants.
+  enum Constant : int { stiffness, normal_damping, constant_count };  // kn, gamma_n
+  static_assert(constant_count <= max_pair_constants, "a law's constants must fit a pair slot");
   using Constants = std::array<double, constant_count>;
 
   static Constants pair_constants(const ContactSettings& s, const MaterialPair& m, double reff, double meff) {
@@ -23,13 +26,15 @@ struct Hooke {
                       std::pow(15.0 * meff * v * v / (16.0 * std::sqrt(reff) * y), 0.2);
     const double loge = std::log(m.restitution);
     const double gamma_n = std::sqrt(4.0 * meff * kn * loge * loge / (loge * loge + pi * pi));
-    return {kn, gamma_n};
+    Constants c{};
+    c[stiffness] = kn, c[normal_damping] = gamma_n;
+    return c;
   }
 
   template <class T>
   DILATANT_KERNEL static NormalResponse<T> normal(const ContactSettings& s, const T* c, const T& deltan, const T& vn) {
-    const T& kn = c[0];
-    const T& gamma_n = c[1];
+    const T& kn = c[stiffness];
+    const T& gamma_n = c[normal_damping];
     const T zero(0.0);
     return {kn * deltan - gamma_n * vn, kn, s.tangential_damping ? gamma_n : zero};
   }

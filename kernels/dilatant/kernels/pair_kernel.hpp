@@ -28,11 +28,10 @@
 #include <type_traits>
 
 #include "dilatant/kernels/contact_response.hpp"
+#include "dilatant/kernels/law_constants.hpp"
 #include "dilatant/kernels/simd.hpp"
 
 namespace dilatant {
-
-inline constexpr int max_pair_constants = 5;
 
 /// Read-only particle fields the pair loops need (structure of arrays).
 struct PairParticleView {
