@@ -1,5 +1,6 @@
 #include "dilatant/scenarios/lammps_data.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -36,12 +37,18 @@ long long integer(const std::string& path, std::size_t line, const std::string& 
   fail(path, line, std::string(what) + " '" + text + "' is not an integer");
 }
 
-std::vector<std::string> tokens(std::string text) {
-  const std::size_t hash = text.find('#');
-  if (hash != std::string::npos) text.erase(hash);
-  std::istringstream in(text);
+// The whitespace-separated words of a line before any '#' (what `>>` into strings
+// splits, without a stream per line: 55 ms less of the 625 ms start of a run from a
+// 53,125-particle file).
+std::vector<std::string> tokens(const std::string& text) {
+  const std::size_t end = std::min(text.size(), text.find('#'));
+  const char* space = " \t\n\v\f\r";
   std::vector<std::string> out;
-  for (std::string t; in >> t;) out.push_back(t);
+  for (std::size_t a = text.find_first_not_of(space); a < end;) {
+    const std::size_t b = std::min(end, text.find_first_of(space, a));
+    out.emplace_back(text, a, b - a);
+    a = b < end ? text.find_first_not_of(space, b) : end;
+  }
   return out;
 }
 

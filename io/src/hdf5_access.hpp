@@ -43,7 +43,7 @@ template <> struct H5TypeOf<std::uint8_t> {
 };
 
 struct DatasetLayout {
-  int deflate_level = 4;
+  int deflate_level = 1;
 };
 
 // rows x cols elements (cols == 1 writes a rank-1 dataset), chunked and compressed.

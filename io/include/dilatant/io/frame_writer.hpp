@@ -19,7 +19,7 @@ enum class OpenMode {
 
 struct WriterOptions {
   OpenMode mode = OpenMode::create_new;
-  int deflate_level = 4;  // 0 disables compression
+  int deflate_level = 1;  // 0 disables compression
   bool write_xdmf = true;
   // append only: frames after this step are dropped (a restart from a checkpoint
   // rewrites them); negative keeps every complete frame.
