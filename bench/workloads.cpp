@@ -93,25 +93,9 @@ int dump_type(const Domain& d, const ParticleInit& p) {
   return p.position.z < 0.5 * (d.lo.z + d.hi.z) ? 2 : 3;
 }
 
-// The simulation's particles, wrapped into the domain, in id order, typed as above.
+// The simulation's particles, wrapped into the domain, typed as above.
 DumpFrame frame_of(const Simulation& sim) {
-  DumpFrame f;
-  f.step = sim.step();
-  f.domain = sim.domain();
-  const ParticleStore& s = sim.particles();
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    DumpParticle d;
-    d.particle.id = s.id[i];
-    d.particle.radius = s.radius[i];
-    d.particle.position = {f.domain.wrap(0, s.x[i]), f.domain.wrap(1, s.y[i]), f.domain.wrap(2, s.z[i])};
-    d.particle.velocity = s.velocity(i);
-    d.particle.angular_velocity = s.angular_velocity(i);
-    d.particle.group = s.group[i];
-    d.mass = s.mass[i];
-    d.type = dump_type(f.domain, d.particle);
-    f.particles.push_back(d);
-  }
-  return f;
+  return dump_frame(sim, sim.step(), [&](const ParticleInit& p) { return dump_type(sim.domain(), p); });
 }
 
 std::vector<ParticleInit> particles_of(const DumpFrame& f) {

@@ -134,21 +134,8 @@ class Box : public Scenario {
     const std::filesystem::path path = std::filesystem::path(name).is_absolute()
                                            ? std::filesystem::path(name)
                                            : std::filesystem::path(out_dir) / name;
-    DumpFrame f;
-    f.step = first_step_ + sim.step();
-    f.domain = sim.domain();
-    const ParticleStore& s = sim.particles();
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      DumpParticle d;
-      d.particle.id = s.id[i];
-      d.particle.radius = s.radius[i];
-      d.particle.position = {sim.domain().wrap(0, s.x[i]), sim.domain().wrap(1, s.y[i]), sim.domain().wrap(2, s.z[i])};
-      d.particle.velocity = s.velocity(i);
-      d.particle.angular_velocity = s.angular_velocity(i);
-      d.type = s.material[i] + 1;
-      d.mass = s.mass[i];
-      f.particles.push_back(d);
-    }
+    const DumpFrame f =
+        dump_frame(sim, first_step_ + sim.step(), [](const ParticleInit& p) { return p.material + 1; });
     write_dump(path.string(), f);
   }
 

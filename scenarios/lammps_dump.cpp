@@ -124,4 +124,26 @@ void write_dump(const std::string& path, const DumpFrame& frame) {
     throw SimulationError(path + ": writing the dump file failed");
 }
 
+DumpFrame dump_frame(const Simulation& sim, int64_t step, const std::function<int(const ParticleInit&)>& type_of) {
+  DumpFrame f;
+  f.step = step;
+  f.domain = sim.domain();
+  const ParticleStore& s = sim.particles();
+  f.particles.reserve(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    DumpParticle d;
+    d.particle.id = s.id[i];
+    d.particle.radius = s.radius[i];
+    d.particle.position = {f.domain.wrap(0, s.x[i]), f.domain.wrap(1, s.y[i]), f.domain.wrap(2, s.z[i])};
+    d.particle.velocity = s.velocity(i);
+    d.particle.angular_velocity = s.angular_velocity(i);
+    d.particle.material = s.material[i];
+    d.particle.group = s.group[i];
+    d.mass = s.mass[i];
+    d.type = type_of(d.particle);
+    f.particles.push_back(d);
+  }
+  return f;
+}
+
 }  // namespace dilatant

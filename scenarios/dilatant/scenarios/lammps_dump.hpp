@@ -2,11 +2,13 @@
 // LIGGGHTS/LAMMPS `dump custom` text files: the exchange format for running one
 // state in both codes. Columns are found by name from the `ITEM: ATOMS` header.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
 
 namespace dilatant {
 
@@ -29,5 +31,10 @@ DumpFrame read_dump(const std::string& path);
 /// Writes one frame, columns `id type radius mass x y z vx vy vz omegax omegay omegaz`
 /// at full precision (%.17g), sorted by id.
 void write_dump(const std::string& path, const DumpFrame& frame);
+
+/// The simulation's particles as a frame to write: positions wrapped into the domain,
+/// masses, and the dump type `type_of` gives each particle (its group and material
+/// are set in the ParticleInit it is handed).
+DumpFrame dump_frame(const Simulation& sim, int64_t step, const std::function<int(const ParticleInit&)>& type_of);
 
 }  // namespace dilatant
