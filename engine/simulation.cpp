@@ -71,8 +71,8 @@ void Simulation::update_kick_factors() {
   kick_w_.resize(store_.size());
   kinematic_.clear();
   for (std::size_t n = 0; n < store_.size(); ++n) {
-    if (!store_.is_free(n)) kinematic_.push_back(n);
     const bool free = store_.is_free(n);
+    if (!free) kinematic_.push_back(n);
     const double m = store_.mass[n], r = store_.radius[n];
     kick_v_[n] = free ? dtf / m : 0.0;
     kick_w_[n] = free ? dtf / 0.4 / (r * r * m) : 0.0;
@@ -117,16 +117,14 @@ void Simulation::rebuild(bool reorder) {
     }
   });
   check_health("neighbour rebuild");
-  const double rmax = store_.size() ? *std::max_element(store_.radius.begin(), store_.radius.end()) : 0.0;
-  const double cell = 2 * rmax + settings_.skin;
-  grid_.bin(store_, domain_, cell);
+  bin_grid();
   std::vector<std::size_t> order;
   if (reorder) {
     order.assign(grid_.cell_order().begin(), grid_.cell_order().end());
     store_.permute(order);
     update_index_of_id();
     update_kick_factors();
-    grid_.bin(store_, domain_, cell);
+    bin_grid();
   }
   neighbors_.build(store_, domain_, grid_, settings_.skin, scheduler_);
   force_tasks_.build(neighbors_, scheduler_);
@@ -135,6 +133,11 @@ void Simulation::rebuild(bool reorder) {
   else
     pairs_.adopt(neighbors_, store_, domain_.minimum_image(), settings_, carried, index_of_id_, scheduler_);
   wall_contacts_.build(walls_, store_, grid_, settings_.skin, reorder ? &order : nullptr);
+}
+
+void Simulation::bin_grid() {
+  const double rmax = store_.size() ? *std::max_element(store_.radius.begin(), store_.radius.end()) : 0.0;
+  grid_.bin(store_, domain_, 2 * rmax + settings_.skin);
 }
 
 bool Simulation::compute_forces(ForcePass pass, bool kinematic_drift_deferred) {
@@ -387,9 +390,7 @@ void Simulation::load_checkpoint(const std::string& path) {
   wall_contacts_.load(r, walls_.size(), store_.size());
   update_index_of_id();
   update_kick_factors();
-  // The grid the walls' candidate search reads between rebuilds (refresh_if_moved).
-  const double rmax = store_.size() ? *std::max_element(store_.radius.begin(), store_.radius.end()) : 0.0;
-  grid_.bin(store_, domain_, 2 * rmax + settings_.skin);
+  bin_grid();  // read by the walls' candidate search between rebuilds (refresh_if_moved)
   set_up_ = true;
 }
 

@@ -97,8 +97,12 @@ void WallContacts::build(const std::vector<Wall>& walls, const ParticleStore& p,
                          const std::vector<std::size_t>* order) {
   skin_ = skin;
   const std::size_t particles = p.size();
+  if (walls.empty()) {  // every row empty: no serial pass over the particles per rebuild
+    row_start_.assign(particles + 1, 0);
+    return;
+  }
   std::vector<std::vector<int32_t>> found(walls.size());
-  if (!walls.empty()) find_candidates(walls, p, grid, found);
+  find_candidates(walls, p, grid, found);
 
   // Rows by particle, each particle's walls ascending.
   std::vector<int64_t> start(particles + 1, 0);

@@ -115,6 +115,8 @@ class Simulation {
   bool drift_and_check(std::size_t begin, std::size_t end);
   /// Walls that translate move by velocity * dt (at the start of a step).
   void translate_walls();
+  /// Bins the particles in cells of at least one interaction range (2 r_max + skin).
+  void bin_grid();
   void check_health(const char* where);
   void update_index_of_id();
   void update_kick_factors();
