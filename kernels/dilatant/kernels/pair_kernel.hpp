@@ -15,8 +15,9 @@
 // per axis), so its branch vector is x_i - (x_j + s L), not (x_i - x_j) - s L;
 // and, with ForceSettings::two_sided_periodic_pairs (PairStateView::shear_jx set), it
 // is evaluated twice, once in each particle's list against the other's ghost, each
-// side with its own tangential history and applied to its own particle only. The two sides differ by round-off, and in an overlap near zero round-off is
-// not small under Hertz: gamma_n, gamma_t ~ deltan^(1/4), so d gamma / gamma =
+// side with its own tangential history and applied to its own particle only. The
+// two sides differ by round-off, and in an overlap near zero round-off is not small
+// under Hertz: gamma_n, gamma_t ~ deltan^(1/4), so d gamma / gamma =
 // (1/4) d deltan / deltan, and an ulp of the coordinates (9e-19 m at 6 mm) in the
 // overlap of a pair touching down or lifting off (deltan ~ 1e-14 m) changes the
 // damping forces by 1e-5 of themselves. Pairs that do not cross a boundary are
@@ -74,7 +75,8 @@ struct TouchingList {
 /// sink's loop runs long.
 struct ContactForceBlock {
   static constexpr std::size_t size = 128;  // a multiple of two batches
-  enum Component { fx, fy, fz, tix, tiy, tiz, fjx, fjy, fjz, tjx, tjy, tjz, components };  // fj*: two-sided only
+  // The first nine for every contact; fj*, j's own force, for two-sided periodic pairs only.
+  enum Component { fx, fy, fz, tix, tiy, tiz, tjx, tjy, tjz, fjx, fjy, fjz, components };
   alignas(64) double f[components][size];
 };
 
@@ -251,10 +253,7 @@ DILATANT_KERNEL void commit_contacts(const PairStateView& st, const TouchingList
   const ContactForces<T>& f = b.forces;
   const T* parts[] = {&f.force.x, &f.force.y, &f.force.z, &f.torque_i.x, &f.torque_i.y, &f.torque_i.z,
                       &f.torque_j.x, &f.torque_j.y, &f.torque_j.z};
-  const ContactForceBlock::Component at[] = {ContactForceBlock::fx,  ContactForceBlock::fy,  ContactForceBlock::fz,
-                                             ContactForceBlock::tix, ContactForceBlock::tiy, ContactForceBlock::tiz,
-                                             ContactForceBlock::tjx, ContactForceBlock::tjy, ContactForceBlock::tjz};
-  for (int k = 0; k < 9; ++k) L::store(block.f[at[k]] + q, *parts[k]);
+  for (int k = 0; k < ContactForceBlock::fjx; ++k) L::store(block.f[k] + q, *parts[k]);
   // Two-sided periodic pairs: j's force, the negation of i's (an exact sign flip, as
   // for T = double) until mirror_periodic_contacts replaces it for the pairs that
   // cross a periodic boundary. One-sided, the sink takes -F_i itself.
