@@ -100,7 +100,7 @@ void resolve_config(Config& config, const Options& o, const Paths& paths) {
   if (o.frame_every) config.assign_value("run.frame_every", *o.frame_every, "--frame-every");
 }
 
-// Refuses to touch an earlier run unless asked; --overwrite removes its outputs.
+// Refuses to touch an earlier run unless asked (--overwrite or --resume).
 void prepare_output_dir(const Options& o, const Paths& paths) {
   if (o.resume) {
     if (!fs::exists(paths.frames())) throw ConfigError(paths.frames() + ": nothing to resume (no frame file)");
@@ -111,13 +111,17 @@ void prepare_output_dir(const Options& o, const Paths& paths) {
                       ": exists; refusing to overwrite an earlier run (use --overwrite to replace it, "
                       "or --resume to continue it)");
   fs::create_directories(paths.dir);
-  if (o.overwrite) {
-    for (const auto& entry : fs::directory_iterator(paths.dir)) {
-      const std::string name = entry.path().filename().string();
-      const bool ours = name == "frames.h5" || name == "frames.xmf" || name == "series.csv" ||
-                        name == "config.toml" || name.rfind("checkpoint", 0) == 0;
-      if (ours) fs::remove(entry.path());
-    }
+}
+
+// --overwrite: the earlier run's outputs, removed only once the new run's initial
+// state is built and set up, so that an input that fails (a bad import, a blow-up at
+// set-up) loses nothing.
+void remove_earlier_outputs(const Paths& paths) {
+  for (const auto& entry : fs::directory_iterator(paths.dir)) {
+    const std::string name = entry.path().filename().string();
+    const bool ours = name == "frames.h5" || name == "frames.xmf" || name == "series.csv" ||
+                      name == "config.toml" || name.rfind("checkpoint", 0) == 0;
+    if (ours) fs::remove(entry.path());
   }
 }
 
@@ -226,6 +230,7 @@ int Run::execute() {
     for (const ParticleInit& p : setup_.particles) sim_->add_particle(p);
     setup_.particles.clear();
     sim_->setup();
+    if (options_.overwrite) remove_earlier_outputs(paths_);
     meta.domain = frame_domain(setup_.domain, setup_.gravity, params_.material.density, params_.mean_diameter);
     frames_ = std::make_unique<io::FrameWriter>(paths_.frames(), meta);
     series_ = std::make_unique<SeriesFile>(paths_.series(), scenario_.series_columns());

@@ -1,6 +1,7 @@
 // Checkpoint and restart: N steps + resume to 2N gives the same frame datasets and
 // time series as 2N steps in one go; an interrupted run (SIGTERM) resumes exactly;
 // an earlier run is never overwritten unless asked.
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -107,6 +108,28 @@ TEST(Restart, EarlierOutputIsNeverOverwrittenUnlessAsked) {
   const Result nothing = run(dir, "dilatant-box", "--out " + (dir / "none") + " --resume");
   EXPECT_EQ(nothing.exit_code, 1);
   EXPECT_NE(nothing.err.find("nothing to resume"), std::string::npos) << nothing.err;
+}
+
+// --overwrite replaces an earlier run only once the new one has started: an import
+// that fails (here a data file with an id used twice, found when the state is built)
+// exits 1 naming the file and line, and the earlier frames and config stay as they
+// were.
+TEST(Restart, OverwriteWithABadImportLosesNothing) {
+  ScratchDir dir;
+  const std::string out = " --out " + (dir / "a") + " --quiet";
+  ASSERT_EQ(run(dir, "dilatant-box", out + " --set particles.count=50 --duration 0.001").exit_code, 0);
+  const std::string frames = read_text(dir / "a/frames.h5"), config = read_text(dir / "a/config.toml");
+  {
+    std::ofstream bad(dir / "bad.data");
+    bad << "LIGGGHTS data file\n\n2 atoms\n1 atom types\n0 0.01 xlo xhi\n0 0.01 ylo yhi\n0 0.01 zlo zhi\n\n"
+           "Atoms\n\n1 1 0.001 2500 0.005 0.005 0.005\n1 1 0.001 2500 0.005 0.005 0.002\n";
+  }
+  const Result failed =
+      run(dir, "dilatant-box", out + " --overwrite --duration 0.001 --set box.import_data=" + (dir / "bad.data"));
+  EXPECT_EQ(failed.exit_code, 1);
+  EXPECT_NE(failed.err.find("bad.data:12: atom id 1 appears twice"), std::string::npos) << failed.err;
+  EXPECT_EQ(read_text(dir / "a/frames.h5"), frames);
+  EXPECT_EQ(read_text(dir / "a/config.toml"), config);
 }
 
 }  // namespace
