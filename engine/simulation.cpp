@@ -317,6 +317,12 @@ std::vector<PairContactRecord> Simulation::pair_contact_records() const {
   return out;
 }
 
+std::size_t Simulation::pair_contact_count() const {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) n += pairs_.touching(k);
+  return n;
+}
+
 std::vector<WallContactRecord> Simulation::wall_contact_records() const {
   std::vector<WallContactRecord> out;
   const WallContacts& c = wall_contacts_;

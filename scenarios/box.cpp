@@ -122,7 +122,7 @@ class Box : public Scenario {
     for (std::size_t i = 0; i < s.size(); ++i)
       if (s.is_free(i)) v = v + s.velocity(i), free += 1;
     if (free > 0) v = (1 / free) * v;
-    return {sim.kinetic_energy(), v.x, v.y, v.z, static_cast<double>(sim.pair_contact_records().size())};
+    return {sim.kinetic_energy(), v.x, v.y, v.z, static_cast<double>(sim.pair_contact_count())};
   }
 
   void save_state(RunState& st) const override { st.set_int("box.first_step", first_step_); }

@@ -92,6 +92,8 @@ class Simulation {
   std::size_t index_of(int64_t id) const { return static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)]); }
 
   std::vector<PairContactRecord> pair_contact_records() const;
+  /// How many pairs touch (the size of pair_contact_records, without building it).
+  std::size_t pair_contact_count() const;
   std::vector<WallContactRecord> wall_contact_records() const;
   /// Translational plus rotational kinetic energy of free particles (J), summed in index order.
   double kinetic_energy() const;
