@@ -24,6 +24,7 @@ find_package(TBB REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # Debian: nlohmann-json3-dev
 
 add_subdirectory(kernels)
 add_subdirectory(engine)

@@ -10,6 +10,7 @@ add_library(dilatant_analysis STATIC
   src/profile_accumulator.cpp
   src/fit_linear_phi.cpp
   src/fit_mu_of_I.cpp
+  src/fit_status.cpp
   src/analysis_config.cpp
   src/analyze_file.cpp
   src/analyze.cpp
@@ -18,7 +19,7 @@ add_library(dilatant_analysis STATIC
   src/reference_fits.cpp)
 target_include_directories(dilatant_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dilatant_analysis PUBLIC dilatant_io Eigen3::Eigen TBB::tbb
-                                         PRIVATE tomlplusplus::tomlplusplus dilatant_warnings)
+                                         PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json dilatant_warnings)
 if(TARGET hdf5::hdf5)
   target_link_libraries(dilatant_analysis PRIVATE hdf5::hdf5)
 else()

@@ -5,7 +5,7 @@
 
 #include <chrono>
 #include <cmath>
-#include <initializer_list>
+#include <string>
 #include <cstdio>
 #include <iostream>
 
@@ -15,13 +15,11 @@ using namespace dilatant::analysis;
 
 namespace {
 
-// A constant whose bootstrap error is larger than itself is not pinned by the points
-// (too short a run, or too narrow a range of I): say so next to the numbers.
-const char* constrained_note(std::initializer_list<Estimate> estimates) {
-  for (const Estimate& e : estimates)
-    if (!(e.bootstrap_error <= std::abs(e.value)))
-      return "; poorly constrained: a bootstrap error exceeds its constant (run longer or widen the range of I)";
-  return "";
+// "; status: reason" after a fit's numbers when its status is not ok (fit_status.cpp).
+template <class Fit>
+std::string status_note(const Fit& fit) {
+  if (fit.status == FitStatus::ok) return "";
+  return std::string("; ") + name_of(fit.status) + ": " + fit.status_reason;
 }
 
 void print_summary(const AnalysisResult& r, double seconds) {
@@ -33,17 +31,17 @@ void print_summary(const AnalysisResult& r, double seconds) {
   if (r.phi_fit.ok) {
     std::printf("phi(I): phi_c = %.4f +- %.4f, A = %.4f +- %.4f (%zu points, bootstrap errors%s)\n",
                 r.phi_fit.phi_c.value, r.phi_fit.phi_c.bootstrap_error, r.phi_fit.A.value,
-                r.phi_fit.A.bootstrap_error, r.phi_fit.points, constrained_note({r.phi_fit.phi_c, r.phi_fit.A}));
+                r.phi_fit.A.bootstrap_error, r.phi_fit.points, status_note(r.phi_fit).c_str());
   } else {
-    std::printf("phi(I): not fitted (%zu usable points)\n", r.phi_fit.points);
+    std::printf("phi(I): failed: %s\n", r.phi_fit.status_reason.c_str());
   }
   if (r.mu_fit.ok) {
     std::printf("mu(I): mu_s = %.4f +- %.4f, mu_2 = %.4f +- %.4f, I_0 = %.4g +- %.4g (%zu points%s)\n",
                 r.mu_fit.mu_s.value, r.mu_fit.mu_s.bootstrap_error, r.mu_fit.mu_2.value,
                 r.mu_fit.mu_2.bootstrap_error, r.mu_fit.I_0.value, r.mu_fit.I_0.bootstrap_error, r.mu_fit.points,
-                constrained_note({r.mu_fit.mu_s, r.mu_fit.mu_2, r.mu_fit.I_0}));
+                status_note(r.mu_fit).c_str());
   } else {
-    std::printf("mu(I): not fitted (%zu usable points)\n", r.mu_fit.points);
+    std::printf("mu(I): failed: %s\n", r.mu_fit.status_reason.c_str());
   }
   std::printf("analysis took %.2f s\n", seconds);
 }

@@ -45,7 +45,8 @@ AnalysisResult analyze(const AnalysisConfig& config) {
     result.reference = {"fit", result.phi_fit.phi_c.value, result.phi_fit.A.value, result.mu_fit.mu_s.value,
                         result.mu_fit.mu_2.value, result.mu_fit.I_0.value};
   }
-  const bool can_classify = !config.reference_fits.empty() || result.mu_fit.ok;
+  // A fitted mu_s classifies only when the fit pins it (status ok).
+  const bool can_classify = !config.reference_fits.empty() || result.mu_fit.status == FitStatus::ok;
   for (Profile& p : result.profiles) {
     const auto& pm = p.values("mu");
     for (std::size_t k = 0; k < p.positions(); ++k) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "bootstrap.hpp"
@@ -55,10 +56,17 @@ LinearPhiFit fit_linear_phi(const std::vector<double>& I, const std::vector<doub
   }
   LinearPhiFit fit;
   fit.points = x.size();
+  if (!x.empty()) {
+    fit.I_min = *std::min_element(x.begin(), x.end());
+    fit.I_max = *std::max_element(x.begin(), x.end());
+  }
   std::vector<std::size_t> all(x.size());
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
   const Line line = least_squares_line(x, y, all);
-  if (!line.ok) return fit;
+  if (!line.ok) {
+    classify(fit);
+    return fit;
+  }
   fit.ok = true;
   fit.phi_c = {line.intercept, std::sqrt(line.var_intercept), 0, 0, 0};
   fit.A = {-line.slope, std::sqrt(line.var_slope), 0, 0, 0};
@@ -71,6 +79,7 @@ LinearPhiFit fit_linear_phi(const std::vector<double>& I, const std::vector<doub
         return {l.intercept, -l.slope};
       },
       {&fit.phi_c, &fit.A});
+  classify(fit);
   return fit;
 }
 

@@ -2,6 +2,7 @@
 // fixed I_0, so a scan over log I_0 with a 2x2 least-squares solve gives a start that
 // Levenberg-Marquardt then refines in (mu_s, mu_2, ln I_0) (ln keeps I_0 > 0).
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -126,10 +127,17 @@ MuIFit fit_mu_of_I(const std::vector<double>& I_all, const std::vector<double>& 
   }
   MuIFit fit;
   fit.points = I.size();
+  if (!I.empty()) {
+    fit.I_min = *std::min_element(I.begin(), I.end());
+    fit.I_max = *std::max_element(I.begin(), I.end());
+  }
   std::vector<std::size_t> all(I.size());
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
   const Solution s = levenberg_marquardt({I, mu, all});
-  if (!s.ok) return fit;
+  if (!s.ok) {
+    classify(fit);
+    return fit;
+  }
   fit.ok = true;
   fit.iterations = s.iterations;
   const double n = static_cast<double>(I.size());
@@ -147,6 +155,7 @@ MuIFit fit_mu_of_I(const std::vector<double>& I_all, const std::vector<double>& 
         return {r.p[0], r.p[1], std::exp(r.p[2])};
       },
       {&fit.mu_s, &fit.mu_2, &fit.I_0});
+  classify(fit);
   return fit;
 }
 

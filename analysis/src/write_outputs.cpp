@@ -1,10 +1,12 @@
 // profiles.csv and fits.json (profiles.h5 in profile_h5.cpp).
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "dilatant/analysis/pipeline.hpp"
-#include "json_writer.hpp"
 
 namespace dilatant::analysis {
 
@@ -12,7 +14,13 @@ void write_profiles_h5(const AnalysisResult& result, const std::string& path);
 
 namespace {
 
-using detail::json_number;
+// A CSV number at full precision (round trip), empty when undefined.
+std::string csv_number(double v) {
+  if (!std::isfinite(v)) return "";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", v);
+  return text;
+}
 
 void write_csv(const AnalysisResult& result, const std::string& path) {
   std::ofstream out(path);
@@ -23,12 +31,12 @@ void write_csv(const AnalysisResult& result, const std::string& path) {
   for (const Profile& p : result.profiles) {
     for (std::size_t k = 0; k < p.positions(); ++k) {
       out << p.series << ',' << p.source << ',' << k;
-      for (int a = 0; a < 3; ++a) out << ',' << json_number(p.coordinate[k][a]);
+      for (int a = 0; a < 3; ++a) out << ',' << csv_number(p.coordinate[k][a]);
       out << ',' << p.frames;
       for (std::size_t c = 0; c < columns.size(); ++c) {
         // Empty cells for undefined values (e.g. mu where P <= 0).
         const double m = p.mean[c][k], s = p.standard_error[c][k];
-        out << ',' << (std::isfinite(m) ? json_number(m) : "") << ',' << (std::isfinite(s) ? json_number(s) : "");
+        out << ',' << csv_number(m) << ',' << csv_number(s);
       }
       out << ',' << p.below_mu_s[k] << '\n';
     }
@@ -36,86 +44,64 @@ void write_csv(const AnalysisResult& result, const std::string& path) {
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
-void add_estimate(detail::JsonObject& o, const std::string& name, const Estimate& e) {
-  o.number(name, e.value);
-  o.number(name + "_se", e.standard_error);
-  o.number(name + "_bootstrap_se", e.bootstrap_error);
-  o.raw(name + "_ci95", "[" + json_number(e.ci_low) + ", " + json_number(e.ci_high) + "]");
+using Json = nlohmann::ordered_json;  // keeps the keys in the order written
+
+// nlohmann writes NaN and infinities as null, as fits.json promises.
+void add_estimate(Json& o, const std::string& name, const Estimate& e) {
+  o[name] = e.value;
+  o[name + "_se"] = e.standard_error;
+  o[name + "_bootstrap_se"] = e.bootstrap_error;
+  o[name + "_ci95"] = {e.ci_low, e.ci_high};
+}
+
+template <class Fit>
+void add_status(Json& o, const Fit& fit) {
+  o["status"] = name_of(fit.status);
+  o["status_reason"] = fit.status_reason;
+  o["points"] = fit.points;
+  o["data_I_range"] = {fit.I_min, fit.I_max};
 }
 
 void write_json(const AnalysisResult& r, const AnalysisConfig& config, const std::string& path) {
-  std::ostringstream out;
-  detail::JsonObject root(out);
-  {
-    std::ostringstream s;
-    detail::JsonObject o(s, root.child_indent());
-    o.text("model", "phi = phi_c - A*I");
-    o.boolean("ok", r.phi_fit.ok);
-    o.number("points", static_cast<double>(r.phi_fit.points));
-    add_estimate(o, "phi_c", r.phi_fit.phi_c);
-    add_estimate(o, "A", r.phi_fit.A);
-    o.number("rms_residual", r.phi_fit.rms_residual);
-    o.close();
-    root.raw("phi_I", s.str());
+  Json root;
+  Json& phi = root["phi_I"];
+  phi["model"] = "phi = phi_c - A*I";
+  add_status(phi, r.phi_fit);
+  add_estimate(phi, "phi_c", r.phi_fit.phi_c);
+  add_estimate(phi, "A", r.phi_fit.A);
+  phi["rms_residual"] = r.phi_fit.rms_residual;
+
+  Json& mu = root["mu_I"];
+  mu["model"] = "mu = mu_s + (mu_2 - mu_s)/(I_0/I + 1)";
+  add_status(mu, r.mu_fit);
+  add_estimate(mu, "mu_s", r.mu_fit.mu_s);
+  add_estimate(mu, "mu_2", r.mu_fit.mu_2);
+  add_estimate(mu, "I_0", r.mu_fit.I_0);
+  mu["rms_residual"] = r.mu_fit.rms_residual;
+  mu["iterations"] = r.mu_fit.iterations;
+
+  root["classification"] = {{"source", r.reference.source},   {"ref_phi_c", r.reference.phi_c},
+                            {"ref_A", r.reference.A},         {"ref_mu_s", r.reference.mu_s},
+                            {"ref_mu_2", r.reference.mu_2},   {"ref_I_0", r.reference.I_0}};
+  root["fit_settings"] = {{"I_min", config.fit_I_min},
+                          {"I_max", config.fit_I_max},
+                          {"bootstrap_replicates", config.bootstrap.replicates},
+                          {"bootstrap_seed", config.bootstrap.seed}};
+  Json& series = root["series"] = Json::array();
+  for (const Profile& p : r.profiles) {
+    series.push_back({{"name", p.series},
+                      {"source", p.source},
+                      {"scenario", p.scenario},
+                      {"layout", p.layout},
+                      {"cutoff", p.cutoff},
+                      {"frames", p.frames},
+                      {"first_step", p.first_step},
+                      {"last_step", p.last_step},
+                      {"points_per_position", p.points_per_position}});
   }
-  {
-    std::ostringstream s;
-    detail::JsonObject o(s, root.child_indent());
-    o.text("model", "mu = mu_s + (mu_2 - mu_s)/(I_0/I + 1)");
-    o.boolean("ok", r.mu_fit.ok);
-    o.number("points", static_cast<double>(r.mu_fit.points));
-    add_estimate(o, "mu_s", r.mu_fit.mu_s);
-    add_estimate(o, "mu_2", r.mu_fit.mu_2);
-    add_estimate(o, "I_0", r.mu_fit.I_0);
-    o.number("rms_residual", r.mu_fit.rms_residual);
-    o.number("iterations", r.mu_fit.iterations);
-    o.close();
-    root.raw("mu_I", s.str());
-  }
-  {
-    std::ostringstream s;
-    detail::JsonObject o(s, root.child_indent());
-    o.text("source", r.reference.source);
-    o.number("ref_phi_c", r.reference.phi_c);
-    o.number("ref_A", r.reference.A);
-    o.number("ref_mu_s", r.reference.mu_s);
-    o.number("ref_mu_2", r.reference.mu_2);
-    o.number("ref_I_0", r.reference.I_0);
-    o.close();
-    root.raw("classification", s.str());
-  }
-  {
-    std::ostringstream s;
-    detail::JsonObject o(s, root.child_indent());
-    o.number("I_min", config.fit_I_min);
-    o.number("I_max", config.fit_I_max);
-    o.number("bootstrap_replicates", static_cast<double>(config.bootstrap.replicates));
-    o.number("bootstrap_seed", static_cast<double>(config.bootstrap.seed));
-    o.close();
-    root.raw("fit_settings", s.str());
-  }
-  std::string series = "[";
-  for (std::size_t k = 0; k < r.profiles.size(); ++k) {
-    const Profile& p = r.profiles[k];
-    std::ostringstream s;
-    detail::JsonObject o(s, root.child_indent() + 2);
-    o.text("name", p.series);
-    o.text("source", p.source);
-    o.text("scenario", p.scenario);
-    o.text("layout", p.layout);
-    o.number("cutoff", p.cutoff);
-    o.number("frames", static_cast<double>(p.frames));
-    o.number("first_step", static_cast<double>(p.first_step));
-    o.number("last_step", static_cast<double>(p.last_step));
-    o.number("points_per_position", static_cast<double>(p.points_per_position));
-    o.close();
-    series += (k == 0 ? "\n" : ",\n") + std::string(static_cast<std::size_t>(root.child_indent() + 2), ' ') + s.str();
-  }
-  series += "\n" + std::string(static_cast<std::size_t>(root.child_indent()), ' ') + "]";
-  root.raw("series", series);
-  root.close();
   std::ofstream file(path);
-  file << out.str() << "\n";
+  // Invalid UTF-8 in a name (a file path) is replaced, not an exception after the run.
+  file << root.dump(2, ' ', false, Json::error_handler_t::replace) << "\n";
   if (!file) throw std::runtime_error(path + ": cannot write");
 }
 

@@ -82,6 +82,76 @@ TEST(Fits, BadPointsAreLeftOutAndTooFewPointsFail) {
   EXPECT_FALSE(fit_mu_of_I(I, phi, {10, 1}).ok);  // 3 parameters need more than 3 points
 }
 
+TEST(FitStatus, WellSampledFitsAreOk) {
+  std::vector<double> I, mu, phi;
+  const CounterRng rng(11);
+  for (std::uint64_t k = 0; k < 60; ++k) {
+    const double i = std::pow(10.0, -2.5 + 3.0 * static_cast<double>(k) / 59.0);
+    I.push_back(i);
+    mu.push_back(mu_of_I(i, mu_s, mu_2, I_0) + 0.005 * rng.normal(0, k));
+    phi.push_back(phi_c - A * i + 0.002 * rng.normal(1, k));
+  }
+  const MuIFit m = fit_mu_of_I(I, mu, {200, 3});
+  EXPECT_EQ(m.status, FitStatus::ok) << m.status_reason;
+  EXPECT_EQ(m.status_reason, "");
+  const LinearPhiFit l = fit_linear_phi(I, phi, {200, 3});
+  EXPECT_EQ(l.status, FitStatus::ok) << l.status_reason;
+  EXPECT_DOUBLE_EQ(l.I_min, I.front());
+  EXPECT_DOUBLE_EQ(l.I_max, I.back());
+}
+
+// The main job's case: one short shear cell covers I in a factor ~2 with a noise of
+// 0.01 in mu; the fit converges (mu_2 = -266 +- 10^3 once), but pins nothing.
+TEST(FitStatus, NarrowRangeOfIIsPoorlyConstrained) {
+  std::vector<double> I, mu, phi;
+  const CounterRng rng(12);
+  for (std::uint64_t k = 0; k < 30; ++k) {
+    const double i = 0.01 + 0.01 * static_cast<double>(k) / 29.0;
+    I.push_back(i);
+    mu.push_back(mu_of_I(i, mu_s, mu_2, I_0) + 0.01 * rng.normal(0, k));
+    phi.push_back(phi_c - A * i + 0.003 * rng.normal(1, k));
+  }
+  const MuIFit m = fit_mu_of_I(I, mu, {200, 3});
+  ASSERT_TRUE(m.ok);  // it converged ...
+  EXPECT_EQ(m.status, FitStatus::poorly_constrained) << m.mu_2.value << " +- " << m.mu_2.bootstrap_error;
+  EXPECT_NE(m.status_reason.find("run longer"), std::string::npos) << m.status_reason;
+  // A over a range of 0.01 in I with 0.003 noise: error ~ 0.003/(0.01*sqrt(30/12)) = 0.2 > A/2.
+  const LinearPhiFit l = fit_linear_phi(I, phi, {200, 3});
+  EXPECT_EQ(l.status, FitStatus::poorly_constrained) << l.A.value << " +- " << l.A.standard_error;
+}
+
+// Noise-free points on one plateau only (I_0 far above the data): the residuals are
+// zero, so the errors are small, yet the knee is outside the data.
+TEST(FitStatus, KneeOutsideTheDataIsPoorlyConstrained) {
+  MuIFit fit;
+  fit.ok = true;
+  fit.points = 20;
+  fit.I_min = 1e-3;
+  fit.I_max = 1e-2;
+  fit.mu_s = {0.37, 1e-4, 1e-4, 0, 0};
+  fit.mu_2 = {1.1, 1e-3, 1e-3, 0, 0};
+  fit.I_0 = {0.5, 1e-3, 1e-3, 0, 0};  // 50 x the largest I
+  classify(fit);
+  EXPECT_EQ(fit.status, FitStatus::poorly_constrained);
+  EXPECT_NE(fit.status_reason.find("I_0"), std::string::npos) << fit.status_reason;
+  fit.I_0.value = 0.09;  // within 10 x: ok
+  classify(fit);
+  EXPECT_EQ(fit.status, FitStatus::ok) << fit.status_reason;
+  fit.mu_2.bootstrap_error = 0.6;  // > |mu_2|/2, though the covariance error is small
+  classify(fit);
+  EXPECT_EQ(fit.status, FitStatus::poorly_constrained);
+  fit.mu_2.value = NAN;
+  classify(fit);
+  EXPECT_EQ(fit.status, FitStatus::failed);
+}
+
+TEST(FitStatus, TooFewPointsFail) {
+  const MuIFit m = fit_mu_of_I({0.1, 0.2, 0.3}, {0.4, 0.5, 0.6}, {10, 1});
+  EXPECT_EQ(m.status, FitStatus::failed);
+  EXPECT_STREQ(name_of(m.status), "failed");
+  EXPECT_EQ(fit_linear_phi({0.1, 0.1, 0.1}, {0.5, 0.6, 0.7}, {10, 1}).status, FitStatus::failed);
+}
+
 TEST(Fits, BootstrapIsReproducible) {
   std::vector<double> I, phi;
   const CounterRng rng(5);

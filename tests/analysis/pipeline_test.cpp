@@ -2,6 +2,8 @@
 // gdot -> profiles, fits and output files.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <fstream>
 #include <sstream>
 
@@ -69,6 +71,14 @@ TEST(Pipeline, LatticeShearCellsGiveTheirFieldsAndConstants) {
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_EQ(rows, 150);
   EXPECT_TRUE(std::filesystem::exists(dir.file("out/profiles.h5")));
+  // Every fit carries its status; the lattice's exact points pin every constant.
+  std::ifstream json_file(dir.file("out/fits.json"));
+  const nlohmann::json fits = nlohmann::json::parse(json_file);
+  EXPECT_EQ(fits["phi_I"]["status"], name_of(result.phi_fit.status));
+  EXPECT_EQ(fits["mu_I"]["status"], name_of(result.mu_fit.status));
+  EXPECT_EQ(fits["phi_I"]["status"], "ok") << fits["phi_I"]["status_reason"];
+  EXPECT_FALSE(fits["mu_I"].contains("ok"));
+  EXPECT_EQ(fits["mu_I"]["data_I_range"].size(), 2u);
   // The fits file can serve as a reference for another analysis.
   const ReferenceConstants ref = read_reference_fits(dir.file("out/fits.json"));
   EXPECT_DOUBLE_EQ(ref.phi_c, result.phi_fit.phi_c.value);
