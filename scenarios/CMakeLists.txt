@@ -30,3 +30,7 @@ foreach(scenario shear_cell shear_cell_gravity chute hopper box)
   add_executable(${exe} ${scenario}_main.cpp)
   target_link_libraries(${exe} PRIVATE dilatant_scenario_runner dilatant_warnings)
 endforeach()
+
+# A LIGGGHTS data file from any frame of frames.h5 or a dump (docs/scenarios.md).
+add_executable(dilatant-to-liggghts to_liggghts_main.cpp)
+target_link_libraries(dilatant-to-liggghts PRIVATE dilatant_scenarios dilatant_io CLI11::CLI11 dilatant_warnings)

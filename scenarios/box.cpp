@@ -134,8 +134,8 @@ class Box : public Scenario {
     const std::filesystem::path path = std::filesystem::path(name).is_absolute()
                                            ? std::filesystem::path(name)
                                            : std::filesystem::path(out_dir) / name;
-    const DumpFrame f =
-        dump_frame(sim, first_step_ + sim.step(), [](const ParticleInit& p) { return p.material + 1; });
+    DumpFrame f = dump_frame(sim, first_step_ + sim.step(), [](const ParticleInit& p) { return p.material + 1; });
+    number_ids_from_one(f);  // inserted particles count from 0; LIGGGHTS's read_data needs ids >= 1
     write_dump(path.string(), f);
   }
 

@@ -1,6 +1,7 @@
 #include "dilatant/scenarios/lammps_data.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -188,6 +189,67 @@ DumpFrame read_data_file(const std::string& path) {
     frame.particles[it->second].particle.angular_velocity = v.w;
   }
   return frame;
+}
+
+}  // namespace dilatant
+
+namespace dilatant {
+
+namespace {
+constexpr double lammps_pi = 3.14159265358979323846;  // MY_PI of LAMMPS
+double lammps_mass(double radius, double density) {
+  return 4.0 * lammps_pi / 3.0 * radius * radius * radius * density;  // as atom_vec_sphere's data_atom
+}
+}  // namespace
+
+double density_for_mass(double radius, double mass) {
+  const double quotient = mass / (4.0 * lammps_pi / 3.0 * radius * radius * radius);
+  // The quotient's rounding and the product's can differ by an ulp or two either way.
+  double candidate = quotient;
+  for (int k = 0; k < 4; ++k) candidate = std::nextafter(candidate, -INFINITY);
+  for (int k = 0; k < 9; ++k, candidate = std::nextafter(candidate, INFINITY))
+    if (lammps_mass(radius, candidate) == mass) return candidate;
+  return quotient;  // no double reproduces it exactly: the nearest is within an ulp
+}
+
+void write_data_file(const std::string& path, const DumpFrame& frame, const std::string& title) {
+  int types = 1;
+  for (const DumpParticle& d : frame.particles) {
+    if (d.particle.id < 1)
+      throw SimulationError(path + ": atom id " + std::to_string(d.particle.id) +
+                            " must be >= 1 for LIGGGHTS (number the ids from one first)");
+    if (d.type < 1) throw SimulationError(path + ": atom type " + std::to_string(d.type) + " must be >= 1");
+    if (!(d.particle.radius > 0) || !(d.mass > 0))
+      throw SimulationError(path + ": atom id " + std::to_string(d.particle.id) + " needs a positive radius and mass");
+    types = std::max(types, d.type);
+  }
+  const std::string tmp = path + ".tmp";
+  FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw SimulationError(path + ": cannot write data file");
+  std::vector<const DumpParticle*> order;
+  for (const DumpParticle& p : frame.particles) order.push_back(&p);
+  std::sort(order.begin(), order.end(), [](auto a, auto b) { return a->particle.id < b->particle.id; });
+  const Domain& d = frame.domain;
+  std::string line = title;
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  std::fprintf(f, "%s\n\n%zu atoms\n%d atom types\n\n", line.c_str(), order.size(), types);
+  std::fprintf(f, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n\n", d.lo.x, d.hi.x, d.lo.y, d.hi.y,
+               d.lo.z, d.hi.z);
+  std::fprintf(f, "Atoms # granular\n\n");
+  for (const DumpParticle* dp : order) {
+    const ParticleInit& p = dp->particle;
+    std::fprintf(f, "%lld %d %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(p.id), dp->type,
+                 2.0 * p.radius, density_for_mass(p.radius, dp->mass), p.position.x, p.position.y, p.position.z);
+  }
+  std::fprintf(f, "\nVelocities\n\n");  // LIGGGHTS 3.8 refuses a comment after this one
+  for (const DumpParticle* dp : order) {
+    const ParticleInit& p = dp->particle;
+    std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(p.id), p.velocity.x,
+                 p.velocity.y, p.velocity.z, p.angular_velocity.x, p.angular_velocity.y, p.angular_velocity.z);
+  }
+  // A temporary name and a rename, so a failed write never leaves half a file.
+  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw SimulationError(path + ": writing the data file failed");
 }
 
 }  // namespace dilatant

@@ -146,4 +146,12 @@ DumpFrame dump_frame(const Simulation& sim, int64_t step, const std::function<in
   return f;
 }
 
+void number_ids_from_one(DumpFrame& frame) {
+  if (frame.particles.empty()) return;
+  int64_t lowest = frame.particles.front().particle.id;
+  for (const DumpParticle& p : frame.particles) lowest = std::min(lowest, p.particle.id);
+  if (lowest >= 1) return;
+  for (DumpParticle& p : frame.particles) p.particle.id += 1 - lowest;
+}
+
 }  // namespace dilatant

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libxsimd-dev libtbb-dev libhdf5-dev
   libbenchmark-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  liggghts
   python3-matplotlib python3-h5py python3-numpy
 )
 

@@ -26,5 +26,16 @@ namespace dilatant {
 /// Throws SimulationError naming the file and line on anything it cannot understand.
 DumpFrame read_data_file(const std::string& path);
 
+/// Writes a frame as an atom_style granular data file that LIGGGHTS's read_data
+/// reads: ids and types as given (ids must be >= 1: see number_ids_from_one), the
+/// number of atom types the largest type, diameter 2r (exact), and per particle the
+/// density whose LIGGGHTS mass 4 pi/3 r^3 rho is the frame's mass bit for bit
+/// (density_for_mass), then the Velocities section. Every value at %.17g.
+void write_data_file(const std::string& path, const DumpFrame& frame, const std::string& title);
+
+/// The density rho with 4 pi/3 r^3 rho == mass exactly as LAMMPS evaluates it (the
+/// quotient, or one of its neighbouring doubles), so a data file gives back the mass.
+double density_for_mass(double radius, double mass);
+
 
 }  // namespace dilatant

@@ -37,4 +37,9 @@ void write_dump(const std::string& path, const DumpFrame& frame);
 /// are set in the ParticleInit it is handed).
 DumpFrame dump_frame(const Simulation& sim, int64_t step, const std::function<int(const ParticleInit&)>& type_of);
 
+/// LIGGGHTS needs atom ids >= 1. Ids of an imported file are kept; dilatant's own
+/// particles are numbered from 0, so a frame whose smallest id is below 1 gets every
+/// id shifted by the same amount to start at 1 (order and gaps kept).
+void number_ids_from_one(DumpFrame& frame);
+
 }  // namespace dilatant
