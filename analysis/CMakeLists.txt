@@ -13,6 +13,7 @@ add_library(dilatant_analysis STATIC
   src/fit_status.cpp
   src/analysis_config.cpp
   src/analyze_file.cpp
+  src/liggghts_dump_source.cpp
   src/analyze.cpp
   src/write_outputs.cpp
   src/profile_h5.cpp

@@ -8,6 +8,7 @@
 #include <string>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 #include "dilatant/analysis/pipeline.hpp"
 
@@ -58,7 +59,17 @@ int main(int argc, char** argv) {
   int threads = 0;
   std::string layout, reference, python, plot_script;
 
-  app.add_option("frames", config.inputs, "frame files (HDF5) to analyse")->required()->check(CLI::ExistingFile);
+  app.add_option("frames", config.inputs, "frame files (HDF5) or LIGGGHTS/LAMMPS dump custom files to analyse")
+      ->required()
+      ->check(CLI::ExistingFile);
+  std::string contact_keywords;
+  app.add_option("--contacts", config.contact_dumps,
+                 "dump local files of compute pair/gran/local, one per dump input, in order")
+      ->delimiter(',')
+      ->check(CLI::ExistingFile);
+  app.add_option("--contact-keywords", contact_keywords,
+                 "the compute pair/gran/local keywords, e.g. \"pos id force\" (default: from the column count)");
+  app.add_option("--wall-types", config.wall_types, "dump atom types that are wall particles")->delimiter(',');
   app.add_option("--out", config.out_dir, "output directory")->required();
   app.add_option("--config", config_file, "TOML file with [analysis], [layered], [hopper], [fit], [plot]")
       ->check(CLI::ExistingFile);
@@ -103,6 +114,10 @@ int main(int argc, char** argv) {
     if (app.count("--seed")) config.bootstrap.seed = seed;
     if (app.count("--reference-fits")) config.reference_fits = reference;
     if (app.count("--threads")) config.threads = threads;
+    if (app.count("--contact-keywords")) {
+      std::istringstream words(contact_keywords);
+      for (std::string w; words >> w;) config.contact_keywords.push_back(w);
+    }
     if (app.count("--python")) config.python = python;
     if (app.count("--plot-script")) config.plot_script = plot_script;
 

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "dilatant/analysis/frame_source.hpp"
 #include "dilatant/analysis/pipeline.hpp"
 
 namespace dilatant::analysis {
@@ -17,6 +18,12 @@ std::string default_label(const std::string& path) {
 
 AnalysisResult analyze(const AnalysisConfig& config) {
   if (config.inputs.empty()) throw std::invalid_argument("no frame files given");
+  std::size_t text_inputs = 0;
+  for (const std::string& input : config.inputs) text_inputs += is_hdf5_file(input) ? 0 : 1;
+  if (config.contact_dumps.size() > text_inputs)
+    throw std::invalid_argument(std::to_string(config.contact_dumps.size()) + " contact dumps (--contacts) for " +
+                                std::to_string(text_inputs) +
+                                " particle dump inputs: give at most one per LIGGGHTS/LAMMPS dump, in order");
   if (!config.labels.empty() && config.labels.size() != config.inputs.size()) {
     throw std::invalid_argument("give one label per input file");
   }

@@ -3,6 +3,7 @@
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
+#include "dilatant/analysis/frame_source.hpp"
 #include "dilatant/analysis/pipeline.hpp"
 #include "dilatant/analysis/profile_accumulator.hpp"
 #include "dilatant/io/frame_reader.hpp"
@@ -11,7 +12,7 @@ namespace dilatant::analysis {
 
 namespace {
 
-ProbeLayout make_layout(const io::FrameReader& reader, const std::vector<std::int64_t>& steps, double cutoff,
+ProbeLayout make_layout(const FrameSource& reader, const std::vector<std::int64_t>& steps, double cutoff,
                         const AnalysisConfig& config) {
   const PeriodicBox box = PeriodicBox::from_domain(reader.metadata().domain);
   if (config.layout == "hopper") return hopper_layout(box, config.hopper);
@@ -28,10 +29,27 @@ ProbeLayout make_layout(const io::FrameReader& reader, const std::vector<std::in
   return layered_layout(box, z_min, z_max, config.layered);
 }
 
+// A frame file, or a LIGGGHTS/LAMMPS particle dump with the contact dump given for it:
+// the k-th text input takes the k-th of --contacts.
+std::unique_ptr<FrameSource> open_input(const std::string& path, const AnalysisConfig& config) {
+  if (is_hdf5_file(path)) return open_frame_file(path);
+  std::size_t k = 0;
+  for (const std::string& input : config.inputs) {
+    if (input == path) break;
+    if (!is_hdf5_file(input)) ++k;
+  }
+  DumpInput dump;
+  if (k < config.contact_dumps.size()) dump.contacts = config.contact_dumps[k];
+  dump.contact_keywords = config.contact_keywords;
+  dump.wall_types = config.wall_types;
+  return open_liggghts_dumps(path, dump);
+}
+
 }  // namespace
 
 Profile analyze_file(const std::string& path, const std::string& label, const AnalysisConfig& config) {
-  const io::FrameReader reader(path);
+  const std::unique_ptr<FrameSource> source = open_input(path, config);
+  const FrameSource& reader = *source;
   const io::RunMetadata& meta = reader.metadata();
   const double cutoff = config.cutoff.value_or(config.cutoff_diameters * meta.domain.mean_diameter);
   if (!(cutoff > 0.0)) throw std::invalid_argument(path + ": no mean_diameter in /domain; give --cutoff");

@@ -61,10 +61,16 @@ void set(Fit& fit, FitStatus status, std::string reason) {
 
 }  // namespace
 
+static std::string failure(bool ok, std::size_t points, std::size_t needed) {
+  if (points < needed)
+    return "too few usable points (" + std::to_string(points) + ", need " + std::to_string(needed) + ")";
+  if (!ok) return "no solution (degenerate points, e.g. all at one I)";
+  return "a constant or its error is not finite (degenerate points, e.g. I ~ 0)";
+}
+
 void classify(LinearPhiFit& fit) {
   if (!fit.ok || !all_finite({&fit.phi_c, &fit.A}))
-    return set(fit, FitStatus::failed, "too few usable points (" + std::to_string(fit.points) +
-                                           ", need 3 with distinct I) or non-finite results");
+    return set(fit, FitStatus::failed, failure(fit.ok, fit.points, 3));
   const std::string why = unpinned({{"phi_c", &fit.phi_c}, {"A", &fit.A}});
   if (!why.empty()) return set(fit, FitStatus::poorly_constrained, why + " (run longer or widen the range of I)");
   set(fit, FitStatus::ok, "");
@@ -72,8 +78,7 @@ void classify(LinearPhiFit& fit) {
 
 void classify(MuIFit& fit) {
   if (!fit.ok || !all_finite({&fit.mu_s, &fit.mu_2, &fit.I_0}))
-    return set(fit, FitStatus::failed, "too few usable points (" + std::to_string(fit.points) +
-                                           ", need 4), no convergence or non-finite results");
+    return set(fit, FitStatus::failed, failure(fit.ok, fit.points, 4));
   std::string why = unpinned({{"mu_s", &fit.mu_s}, {"mu_2", &fit.mu_2}, {"I_0", &fit.I_0}});
   if (why.empty() && !(fit.I_0.value >= fit.I_min / knee_margin && fit.I_0.value <= fit.I_max * knee_margin)) {
     char text[200];

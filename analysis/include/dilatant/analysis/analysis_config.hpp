@@ -26,6 +26,13 @@ struct AnalysisConfig {
   std::string out_dir;
   bool overwrite = false;
 
+  // Inputs that are not HDF5 are LIGGGHTS/LAMMPS `dump custom` particle files
+  // (frame_source.hpp): the k-th of them takes the k-th contact dump (`dump local` of
+  // compute pair/gran/local; fewer given: no contacts).
+  std::vector<std::string> contact_dumps;
+  std::vector<std::string> contact_keywords;  // the compute's keywords; empty: from the column count
+  std::vector<int> wall_types;                // atom types of wall particles (kinematic)
+
   std::string layout = "layered";  // or "hopper"
   double cutoff_diameters = 3.0;   // c = cutoff_diameters * mean_diameter of the file
   std::optional<double> cutoff;    // m, overrides cutoff_diameters
