@@ -58,19 +58,28 @@ def label_of(name):
             "chute": "vertical chute", "hopper": "pseudo-2D hopper"}.get(name, name)
 
 
+# fits.json's status per fit: ok solid, poorly constrained dotted, failed not drawn.
+FIT_STYLE = {"ok": "k-", "poorly_constrained": "k:"}
+
+
+def fit_style(fit):
+    return FIT_STYLE.get(fit.get("status", "failed"))
+
+
 def lines(ax, fits, kind, Imin, Imax, logx):
     I = np.logspace(math.log10(max(Imin, 1e-5)), math.log10(Imax), 200) if logx else np.linspace(0, Imax, 200)
     if kind == "phi":
-        if fits and fits["phi_I"].get("ok"):
+        if fits and fit_style(fits["phi_I"]):
             f = fits["phi_I"]
-            ax.plot(I, f["phi_c"] - f["A"] * I, "k-", lw=1.2,
-                    label="fit: phi_c=%.3f, A=%.3f" % (f["phi_c"], f["A"]))
+            ax.plot(I, f["phi_c"] - f["A"] * I, fit_style(f), lw=1.2,
+                    label="fit (%s): phi_c=%.3f, A=%.3f" % (f["status"].replace("_", " "), f["phi_c"], f["A"]))
         ax.plot(I, PAPER["phi_c"] - PAPER["A"] * I, "k--", lw=0.9, label="study: 0.592 - 0.127 I")
     else:
-        if fits and fits["mu_I"].get("ok"):
+        if fits and fit_style(fits["mu_I"]):
             f = fits["mu_I"]
-            ax.plot(I, mu_model(I, f["mu_s"], f["mu_2"], f["I_0"]), "k-", lw=1.2,
-                    label="fit: mu_s=%.3f, I_0=%.2f, mu_2=%.2f" % (f["mu_s"], f["I_0"], f["mu_2"]))
+            ax.plot(I, mu_model(I, f["mu_s"], f["mu_2"], f["I_0"]), fit_style(f), lw=1.2,
+                    label="fit (%s): mu_s=%.3f, I_0=%.2f, mu_2=%.2f" % (f["status"].replace("_", " "), f["mu_s"],
+                                                                      f["I_0"], f["mu_2"]))
         ax.plot(I, mu_model(I, PAPER["mu_s"], PAPER["mu_2"], PAPER["I_0"]), "k--", lw=0.9, label="study")
 
 
