@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "dilatant/analysis/frame_source.hpp"
 #include "dilatant/analysis/pipeline.hpp"
 
 namespace dilatant::analysis {
@@ -17,6 +18,12 @@ std::string default_label(const std::string& path) {
 
 AnalysisResult analyze(const AnalysisConfig& config) {
   if (config.inputs.empty()) throw std::invalid_argument("no frame files given");
+  std::size_t text_inputs = 0;
+  for (const std::string& input : config.inputs) text_inputs += is_hdf5_file(input) ? 0 : 1;
+  if (config.contact_dumps.size() > text_inputs)
+    throw std::invalid_argument(std::to_string(config.contact_dumps.size()) + " contact dumps (--contacts) for " +
+                                std::to_string(text_inputs) +
+                                " particle dump inputs: give at most one per LIGGGHTS/LAMMPS dump, in order");
   if (!config.labels.empty() && config.labels.size() != config.inputs.size()) {
     throw std::invalid_argument("give one label per input file");
   }
@@ -45,7 +52,8 @@ AnalysisResult analyze(const AnalysisConfig& config) {
     result.reference = {"fit", result.phi_fit.phi_c.value, result.phi_fit.A.value, result.mu_fit.mu_s.value,
                         result.mu_fit.mu_2.value, result.mu_fit.I_0.value};
   }
-  const bool can_classify = !config.reference_fits.empty() || result.mu_fit.ok;
+  // A fitted mu_s classifies only when the fit pins it (status ok).
+  const bool can_classify = !config.reference_fits.empty() || result.mu_fit.status == FitStatus::ok;
   for (Profile& p : result.profiles) {
     const auto& pm = p.values("mu");
     for (std::size_t k = 0; k < p.positions(); ++k) {
