@@ -49,6 +49,7 @@ def draw_points(ax, profiles, quantity):
         marker = MARKERS[k % len(MARKERS)]
         colour = f"C{k % 10}"
         ok = np.isfinite(s["I"]) & np.isfinite(s[quantity]) & (s["I"] > 0)
+        labelled = False
         for below, face in ((False, "none"), (True, colour)):
             sel = ok & (s["below"] == below)
             if not sel.any():
@@ -57,40 +58,50 @@ def draw_points(ax, profiles, quantity):
             ax.errorbar(s["I"][sel], s[quantity][sel], xerr=np.nan_to_num(s["I_se"][sel]),
                         yerr=np.nan_to_num(s[quantity + "_se"][sel]), fmt="none", ecolor=colour,
                         elinewidth=0.5, alpha=0.6, zorder=1)
+            # The series' first drawn group carries its name, so a series whose markers
+            # are all filled (all below mu_s) is still in the legend.
             ax.plot(s["I"][sel], s[quantity][sel], marker, mfc=face, mec=colour, ms=5, zorder=2,
-                    label=name if not below else None)
+                    label=None if labelled else name)
+            labelled = True
 
 
-def curve_range(profiles):
+def curve_range(profiles, padding=1.0):
+    """I values spanning the data (padding > 1 widens the span by that factor each way)."""
     values = np.concatenate([s["I"][np.isfinite(s["I"]) & (s["I"] > 0)] for s in profiles.values()])
     if values.size == 0:
         return np.array([1e-3, 1.0])
-    return np.geomspace(values.min() * 0.8, values.max() * 1.25, 200)
+    return np.geomspace(values.min() / padding, values.max() * padding, 200)
+
+
+def draw_panel(ax, profiles, fits, quantity):
+    """One panel: the points, the fit over the data's range only, the reference lines a little wider."""
+    I = curve_range(profiles)  # a fit says nothing beyond its points
+    I_ref = curve_range(profiles, padding=1.25)
+    ref = fits["classification"]
+    draw_points(ax, profiles, quantity)
+    if quantity == "phi":
+        if fits["phi_I"]["ok"]:
+            p = fits["phi_I"]
+            ax.plot(I, p["phi_c"] - p["A"] * I, "k-", lw=1,
+                    label=f"fit: $\\phi_c$={p['phi_c']:.3f}, A={p['A']:.3f}")
+        if ref["source"] != "fit":
+            ax.plot(I_ref, ref["ref_phi_c"] - ref["ref_A"] * I_ref, "k--", lw=1, label="reference")
+        ax.set_ylabel(r"$\phi$")
+    else:
+        if fits["mu_I"]["ok"]:
+            m = fits["mu_I"]
+            ax.plot(I, m["mu_s"] + (m["mu_2"] - m["mu_s"]) / (m["I_0"] / I + 1), "k-", lw=1,
+                    label=f"fit: $\\mu_s$={m['mu_s']:.3f}, $I_0$={m['I_0']:.3g}, $\\mu_2$={m['mu_2']:.3f}")
+        if ref["source"] != "fit":
+            ax.plot(I_ref, ref["ref_mu_s"] + (ref["ref_mu_2"] - ref["ref_mu_s"]) / (ref["ref_I_0"] / I_ref + 1),
+                    "k--", lw=1, label="reference")
+        ax.set_ylabel(r"$\mu$")
 
 
 def figure(profiles, fits, quantity, out_path):
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-    I = curve_range(profiles)
-    ref = fits["classification"]
     for ax, log in zip(axes, (False, True)):
-        draw_points(ax, profiles, quantity)
-        if quantity == "phi":
-            if fits["phi_I"]["ok"]:
-                p = fits["phi_I"]
-                ax.plot(I, p["phi_c"] - p["A"] * I, "k-", lw=1,
-                        label=f"fit: $\\phi_c$={p['phi_c']:.3f}, A={p['A']:.3f}")
-            if ref["source"] != "fit":
-                ax.plot(I, ref["ref_phi_c"] - ref["ref_A"] * I, "k--", lw=1, label="reference")
-            ax.set_ylabel(r"$\phi$")
-        else:
-            if fits["mu_I"]["ok"]:
-                m = fits["mu_I"]
-                ax.plot(I, m["mu_s"] + (m["mu_2"] - m["mu_s"]) / (m["I_0"] / I + 1), "k-", lw=1,
-                        label=f"fit: $\\mu_s$={m['mu_s']:.3f}, $I_0$={m['I_0']:.3g}, $\\mu_2$={m['mu_2']:.3f}")
-            if ref["source"] != "fit":
-                ax.plot(I, ref["ref_mu_s"] + (ref["ref_mu_2"] - ref["ref_mu_s"]) / (ref["ref_I_0"] / I + 1), "k--",
-                        lw=1, label="reference")
-            ax.set_ylabel(r"$\mu$")
+        draw_panel(ax, profiles, fits, quantity)
         ax.set_xlabel(r"$I$")
         if log:
             ax.set_xscale("log")

@@ -243,9 +243,18 @@ void Config::check(const ConfigKey& key, const ConfigValue& v, const std::string
   double number = 0;
   if (std::holds_alternative<double>(v)) number = std::get<double>(v);
   if (std::holds_alternative<int64_t>(v)) number = static_cast<double>(std::get<int64_t>(v));
-  if ((v.index() == 0 || v.index() == 1) && !key.range.contains(number))
-    throw ConfigError(where + key.help + " must be " + key.range.describe() +
+  if ((v.index() == 0 || v.index() == 1) && !key.range.contains(number)) {
+    // Integer keys read as counts ("an integer from 1 to 1024"), not as real intervals.
+    const Range& r = key.range;
+    if (v.index() == 1 && !r.lo_open && !r.hi_open && r.lo > -1e308 && r.hi < 1e308)
+      throw ConfigError(where + key.help + " must be an integer from " + std::to_string(std::llround(r.lo)) +
+                        " to " + std::to_string(std::llround(r.hi)));
+    if (v.index() == 1 && !r.lo_open && r.lo > -1e308 && r.hi >= 1e308)
+      throw ConfigError(where + key.help + " must be an integer >= " + std::to_string(std::llround(r.lo)) +
+                        ", got " + to_toml_value(v));
+    throw ConfigError(where + key.help + " must be " + r.describe() +
                       (key.unit.empty() || key.unit == "1" ? "" : " " + key.unit));
+  }
   if (v.index() == 4) {
     for (double c : std::get<Real3>(v))
       if (!std::isfinite(c)) throw ConfigError(where + "components must be finite numbers");

@@ -208,6 +208,17 @@ int Run::execute() {
 
   if (options_.resume) {
     const int64_t step = latest_checkpoint_step(paths_);
+    // A finished run asked for fewer steps than it has: refuse, rather than exit 0 as
+    // if the shorter run had been made (docs/scenarios.md, "Command line").
+    if (step > params_.end_step) {
+      throw ConfigError("--resume: the run in " + paths_.dir + " is at step " + std::to_string(step) +
+                        " already, past the requested end at step " + std::to_string(params_.end_step) + " (" +
+                        config_.source_of("run.steps") + "): nothing to do; ask for more (--steps or --duration) " +
+                        "to continue it");
+    }
+    if (step == params_.end_step && !options_.quiet)
+      std::fprintf(stderr, "%s: the run in %s already reached step %lld: nothing to run\n", scenario_.name().c_str(),
+                   paths_.dir.c_str(), static_cast<long long>(step));
     const RunState state = RunState::load(paths_.state(step));
     setup_.domain = state.domain();
     setup_.gravity = state.gravity();

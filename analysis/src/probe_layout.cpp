@@ -1,11 +1,19 @@
 #include "dilatant/analysis/probe_layout.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 
 namespace dilatant::analysis {
 
 namespace {
+
+std::string metres(double z) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4g m", z);
+  return text;
+}
 
 double evenly(double lo, double hi, std::size_t k, std::size_t n) {
   return n <= 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(n - 1);
@@ -17,7 +25,7 @@ ProbeLayout layered_layout(const PeriodicBox& box, double z_min, double z_max, c
   if (o.positions == 0 || o.points_x < 1 || o.points_y < 1) throw std::invalid_argument("layered layout: empty");
   if (!(z_max >= z_min)) {
     throw std::invalid_argument("layered layout: z_max (" + std::to_string(z_max) + " m) is below z_min (" +
-                                std::to_string(z_min) + " m); the cell is too thin for this cutoff");
+                                std::to_string(z_min) + " m): give a z range whose z_min <= z_max");
   }
   ProbeLayout layout;
   layout.name = "layered";
@@ -67,7 +75,15 @@ void FreeExtent::include(const io::Frame& frame) {
 
 std::pair<double, double> layered_z_range(const FreeExtent& walls, double cutoff, const LayeredOptions& o) {
   const double margin = cutoff + o.wall_clearance_radii * walls.max_radius;
-  return {o.z_min.value_or(walls.z_lo + margin), o.z_max.value_or(walls.z_hi - margin)};
+  const double z_min = o.z_min.value_or(walls.z_lo + margin), z_max = o.z_max.value_or(walls.z_hi - margin);
+  if (!(z_max >= z_min) && !(o.z_min && o.z_max)) {
+    // Names the options that fix it: the user did not choose the range, the cutoff made it.
+    throw std::invalid_argument("layered layout: the free particles span z = " + metres(walls.z_lo) + " .. " +
+                                metres(walls.z_hi) + " and the probes stay " + metres(margin) + " (cutoff " +
+                                metres(cutoff) + " + wall clearance) inside each end: the cell is too thin for this cutoff "
+                                "(lower --cutoff-diameters or --cutoff, or give --z-range)");
+  }
+  return {z_min, z_max};
 }
 
 }  // namespace dilatant::analysis

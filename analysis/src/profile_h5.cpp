@@ -2,6 +2,7 @@
 // its _se), with units attributes; layout and source as group attributes.
 #include <hdf5.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -30,6 +31,15 @@ void set_double_attribute(hid_t object, const char* name, double value) {
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t attribute = H5Acreate2(object, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
   H5Awrite(attribute, H5T_NATIVE_DOUBLE, &value);
+  H5Aclose(attribute);
+  H5Sclose(space);
+}
+
+// Steps and counts are integers in the file too (h5py gives int64, not float).
+void set_int64_attribute(hid_t object, const char* name, std::int64_t value) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attribute = H5Acreate2(object, name, H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attribute, H5T_NATIVE_INT64, &value);
   H5Aclose(attribute);
   H5Sclose(space);
 }
@@ -67,9 +77,9 @@ void write_profiles_h5(const AnalysisResult& result, const std::string& path) {
     set_string_attribute(group, "scenario", p.scenario);
     set_string_attribute(group, "layout", p.layout);
     set_double_attribute(group, "cutoff", p.cutoff);
-    set_double_attribute(group, "frames", static_cast<double>(p.frames));
-    set_double_attribute(group, "first_step", static_cast<double>(p.first_step));
-    set_double_attribute(group, "last_step", static_cast<double>(p.last_step));
+    set_int64_attribute(group, "frames", static_cast<std::int64_t>(p.frames));
+    set_int64_attribute(group, "first_step", p.first_step);
+    set_int64_attribute(group, "last_step", p.last_step);
     const char* axes[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
       std::vector<double> coordinate;

@@ -7,7 +7,8 @@ add_executable(dilatant_analysis_tests
   virial_pressure_test.cpp
   determinism_test.cpp
   fits_test.cpp
-  pipeline_test.cpp)
+  pipeline_test.cpp
+  probe_layout_test.cpp)
 target_link_libraries(dilatant_analysis_tests PRIVATE dilatant_analysis GTest::gtest_main dilatant_warnings)
 target_include_directories(dilatant_analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(dilatant_analysis_tests)

@@ -113,6 +113,18 @@ TEST(ConfigErrors, RestitutionOutsideZeroOne) {
   EXPECT_EQ(error_of(*shear_cell, "", {"material.restitution=1"}), "");
 }
 
+// Integer keys say "an integer from a to b", not a real interval ("[1.0, 1024.0]").
+TEST(ConfigErrors, ThreadsZeroNamesTheIntegerRange) {
+  Config c = config_for(*shear_cell);
+  try {
+    c.assign_value("run.threads", int64_t{0}, "--threads");
+    FAIL() << "--threads 0 was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--threads: key 'run.threads' = 0: worker threads must be an integer from 1 to 1024");
+  }
+}
+
 TEST(ConfigErrors, PoissonRatioOutsideRange) {
   EXPECT_EQ(error_of(*shear_cell, "[material]\npoisson_ratio = 0.6\n"),
             "in.toml: key 'material.poisson_ratio' = 0.6: Poisson's ratio must be [0.0, 0.5]");

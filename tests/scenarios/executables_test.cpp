@@ -222,6 +222,11 @@ TEST(Executables, ConfigErrorsExitNonZeroWithTheirMessage) {
             "dilatant-shear-cell: --set: key 'material.restitution' = 0.0: coefficient of restitution must be "
             "(0.0, 1.0]\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));  // nothing written
+  const Result threads = run(dir, "dilatant-shear-cell", "--out " + (dir / "out") + " --threads 0");
+  EXPECT_EQ(threads.exit_code, 1);
+  EXPECT_EQ(threads.err,
+            "dilatant-shear-cell: --threads: key 'run.threads' = 0: worker threads must be an integer from 1 to "
+            "1024\n");
   std::ofstream(dir / "in.toml") << "[hopper]\noutlet_width = 0.002\n";
   const Result file = run(dir, "dilatant-hopper", "--config " + (dir / "in.toml") + " --out " + (dir / "out"));
   EXPECT_EQ(file.exit_code, 1);

@@ -110,6 +110,23 @@ TEST(Restart, EarlierOutputIsNeverOverwrittenUnlessAsked) {
   EXPECT_NE(nothing.err.find("nothing to resume"), std::string::npos) << nothing.err;
 }
 
+// --resume of a finished run asking for fewer steps than it has is refused (exit 1,
+// saying so), and asking for exactly as many is a reported no-op (exit 0).
+TEST(Restart, ResumingAFinishedRunWithFewerStepsSaysNothingToDo) {
+  ScratchDir dir;
+  const std::string out = " --out " + (dir / "a") + " --set particles.count=50";
+  ASSERT_EQ(run(dir, "dilatant-box", out + " --duration 0.002 --quiet").exit_code, 0);
+  const std::string frames = read_text(dir / "a/frames.h5");
+  const Result shorter = run(dir, "dilatant-box", "--out " + (dir / "a") + " --resume --duration 0.001");
+  EXPECT_EQ(shorter.exit_code, 1);
+  EXPECT_NE(shorter.err.find("past the requested end"), std::string::npos) << shorter.err;
+  EXPECT_NE(shorter.err.find("(--duration): nothing to do"), std::string::npos) << shorter.err;
+  EXPECT_EQ(read_text(dir / "a/frames.h5"), frames);
+  const Result same = run(dir, "dilatant-box", "--out " + (dir / "a") + " --resume --duration 0.002");
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_NE(same.err.find("already reached step"), std::string::npos) << same.err;
+}
+
 // --overwrite replaces an earlier run only once the new one has started: an import
 // that fails (here a data file with an id used twice, found when the state is built)
 // exits 1 naming the file and line, and the earlier frames and config stay as they
