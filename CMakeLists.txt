@@ -13,6 +13,7 @@ endif()
 option(DILATANT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DILATANT_BUILD_BENCH "Build the Google Benchmark suite" ON)
 
+include(GNUInstallDirs)
 include(cmake/SimdArch.cmake)
 include(cmake/Warnings.cmake)
 
@@ -25,6 +26,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 
+add_subdirectory(version)
 add_subdirectory(kernels)
 add_subdirectory(engine)
 add_subdirectory(scenarios)

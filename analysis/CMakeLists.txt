@@ -27,7 +27,7 @@ else()
 endif()
 
 add_executable(dilatant-analyze app/dilatant_analyze.cpp)
-target_link_libraries(dilatant-analyze PRIVATE dilatant_analysis CLI11::CLI11 dilatant_warnings)
+target_link_libraries(dilatant-analyze PRIVATE dilatant_analysis CLI11::CLI11 dilatant_version dilatant_warnings)
 # The plot script is found next to the sources unless --plot-script says otherwise.
 target_compile_definitions(dilatant-analyze PRIVATE
   DILATANT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_profiles.py")

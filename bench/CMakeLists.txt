@@ -5,7 +5,8 @@ set(DILATANT_BENCH_CACHE_DIR ${CMAKE_BINARY_DIR}/bench-cache)
 
 add_library(dilatant_bench_support STATIC bench_support.cpp workloads.cpp)
 target_include_directories(dilatant_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dilatant_bench_support PUBLIC dilatant_scenarios dilatant_scenario_runner PRIVATE dilatant_warnings)
+target_link_libraries(dilatant_bench_support PUBLIC dilatant_scenarios dilatant_scenario_runner dilatant_version
+                      PRIVATE dilatant_warnings)
 target_compile_definitions(dilatant_bench_support PRIVATE DILATANT_BENCH_CACHE_DIR="${DILATANT_BENCH_CACHE_DIR}")
 
 add_executable(dilatant_bench bench_main.cpp)

@@ -19,6 +19,7 @@
 #include "bench_support.hpp"
 #include "workloads.hpp"
 #include "dilatant/kernels/simd.hpp"
+#include "dilatant/version.hpp"
 
 namespace {
 
@@ -216,6 +217,7 @@ void register_all() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (dilatant::print_version_if_asked(argc, argv, "dilatant_bench")) return 0;
   register_all();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

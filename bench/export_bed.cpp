@@ -13,6 +13,7 @@
 
 #include "bench_support.hpp"
 #include "dilatant/engine/error.hpp"
+#include "dilatant/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"write the cached 7400-particle sheared bed as a LIGGGHTS data file"};
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   app.add_option("out", out, "data file to write")->required();
   app.add_option("--tiles-x", tiles_x, "copies of the bed along x")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--tiles-y", tiles_y, "copies of the bed along y")->capture_default_str()->check(CLI::PositiveNumber);
+  app.set_version_flag("--version", dilatant::version_line("dilatant-export-bed"));
   CLI11_PARSE(app, argc, argv);
 
   try {

@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dilatant/version.hpp"
 #include "workloads.hpp"
 
 namespace {
@@ -34,6 +35,7 @@ void print_info(const dilatant::bench::Workload& w) {
 int main(int argc, char** argv) {
   CLI::App app{"prepare and export the cached workloads of dilatant_bench (bench/README.md)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", dilatant::version_line("dilatant-bench-workload"));
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::string> names;
   auto* prepare = app.add_subcommand("prepare", "prepare (or check) the cached states");

@@ -3,11 +3,12 @@ add_library(dilatant_scenarios STATIC
   lammps_dump.cpp
   packing.cpp
   sheared_bed.cpp)
-target_include_directories(dilatant_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(dilatant_scenarios PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(dilatant_scenarios PUBLIC dilatant_engine PRIVATE dilatant_warnings)
 
 add_executable(dilatant-demo demo_main.cpp)
-target_link_libraries(dilatant-demo PRIVATE dilatant_scenarios CLI11::CLI11 dilatant_warnings)
+target_link_libraries(dilatant-demo PRIVATE dilatant_scenarios CLI11::CLI11 dilatant_version dilatant_warnings)
 
 # The scenario layer: config, runner, the study's geometries (docs/scenarios.md).
 add_library(dilatant_scenario_runner STATIC
@@ -23,7 +24,7 @@ add_library(dilatant_scenario_runner STATIC
   box.cpp)
 target_link_libraries(dilatant_scenario_runner
   PUBLIC dilatant_scenarios dilatant_io
-  PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11 dilatant_warnings)
+  PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11 dilatant_version dilatant_warnings)
 
 foreach(scenario shear_cell shear_cell_gravity chute hopper box)
   string(REPLACE "_" "-" exe "dilatant-${scenario}")

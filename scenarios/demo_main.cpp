@@ -10,6 +10,7 @@
 
 #include "dilatant/engine/error.hpp"
 #include "dilatant/kernels/simd.hpp"
+#include "dilatant/version.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 #include "dilatant/scenarios/packing.hpp"
 #include "dilatant/scenarios/sheared_bed.hpp"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--wall-velocity", spec.wall_velocity, "top wall velocity along x [m/s]")->capture_default_str();
   app.add_option("--dump", dump, "write the final state as a LIGGGHTS dump file");
   app.add_option("--state", state, "start from this dump (type 1 free, 2 kinematic) instead of settling");
+  app.set_version_flag("--version", dilatant::version_line("dilatant-demo"));
   CLI11_PARSE(app, argc, argv);
 
   try {

@@ -19,6 +19,7 @@
 #include "dilatant/scenarios/frame_capture.hpp"
 #include "dilatant/scenarios/progress.hpp"
 #include "dilatant/scenarios/series_file.hpp"
+#include "dilatant/version.hpp"
 
 namespace dilatant {
 
@@ -307,6 +308,7 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
   auto* resume = app.add_flag("--resume", o.resume, "continue the run in --out from its last checkpoint");
   app.add_flag("--overwrite", o.overwrite, "replace an earlier run's outputs in --out")->excludes(resume);
   app.add_flag("--print-config", o.print_config, "print the resolved configuration and exit");
+  app.set_version_flag("--version", version_line(program));
   CLI11_PARSE(app, argc, argv);
 
   try {

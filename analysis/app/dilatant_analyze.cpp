@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "dilatant/analysis/pipeline.hpp"
+#include "dilatant/version.hpp"
 
 using namespace dilatant::analysis;
 
@@ -82,6 +83,7 @@ int main(int argc, char** argv) {
   app.add_flag("--plot", config.plot, "also draw the figures (runs plot_profiles.py)");
   app.add_option("--python", python, "Python with matplotlib (default /usr/bin/python3)");
   app.add_option("--plot-script", plot_script, "path to plot_profiles.py");
+  app.set_version_flag("--version", dilatant::version_line("dilatant-analyze"));
   CLI11_PARSE(app, argc, argv);
 
   try {

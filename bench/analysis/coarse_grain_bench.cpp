@@ -12,6 +12,7 @@
 #include "dilatant/analysis/probe_layout.hpp"
 #include "dilatant/io/frame_reader.hpp"
 #include "dilatant/io/frame_writer.hpp"
+#include "dilatant/version.hpp"
 #include "synthetic_granular_frame.hpp"
 
 namespace {
@@ -96,4 +97,11 @@ BENCHMARK(BM_ShearCellAnalysis200Frames)->Unit(benchmark::kMillisecond)->UseReal
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (dilatant::print_version_if_asked(argc, argv, "dilatant_analysis_bench")) return 0;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -16,6 +16,7 @@
 
 #include "bench_support.hpp"
 #include "dilatant/io/frame_writer.hpp"
+#include "dilatant/version.hpp"
 #include "dilatant/scenarios/frame_capture.hpp"
 #include "dilatant/scenarios/particle_wall_cell.hpp"
 #include "dilatant/scenarios/run_parameters.hpp"
@@ -109,4 +110,11 @@ BENCHMARK(BM_FrameOutput)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (dilatant::print_version_if_asked(argc, argv, "dilatant_scenario_bench")) return 0;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
