@@ -8,6 +8,7 @@
 #include "frame_index.hpp"
 #include "hdf5_access.hpp"
 #include "metadata_io.hpp"
+#include "viewer_datasets.hpp"
 #include "xdmf_sidecar.hpp"
 
 namespace dilatant::io {
@@ -111,10 +112,20 @@ FrameWriter::FrameWriter(const std::string& path, const RunMetadata& metadata, W
       }
       Handle group = group_handle(H5Gopen2(impl_->frames.get(), entry.name.c_str(), H5P_DEFAULT));
       const Location at{group.get(), path, "/frames/" + entry.name};
-      Handle ids = dataset_handle(H5Dopen2(group.get(), "id", H5P_DEFAULT));
-      Handle space = dataspace_handle(H5Dget_space(ids.get()));
-      const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get()));
-      impl_->written.push_back({entry.step, read_double_attribute(at, "time"), n});
+      // Rows of id and contact_ids; frames written without the viewer datasets (older
+      // files, or write_xdmf off) keep the plain point cloud in the sidecar.
+      auto rows_of = [&](const char* name) {
+        Handle data = dataset_handle(H5Dopen2(group.get(), name, H5P_DEFAULT));
+        Handle space = dataspace_handle(H5Dget_space(data.get()));
+        hsize_t dims[2] = {0, 0};
+        H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+        return static_cast<std::size_t>(dims[0]);
+      };
+      const bool viewer = H5Lexists(group.get(), "point_rows", H5P_DEFAULT) > 0 &&
+                          H5Lexists(group.get(), "contact_rows", H5P_DEFAULT) > 0 &&
+                          H5Lexists(group.get(), "contact_normal_force", H5P_DEFAULT) > 0;
+      impl_->written.push_back(
+          {entry.step, read_double_attribute(at, "time"), rows_of("id"), rows_of("contact_ids"), viewer});
     }
     if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path + ": cannot flush");
     if (options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);
@@ -166,11 +177,17 @@ void FrameWriter::append(const Frame& f) {
   write_rows(at, "wall_contact_wall", f.wall_contact_wall, "1", layout);
   write_rows(at, "wall_contact_force", f.wall_contact_force, "N", layout);
   write_rows(at, "wall_contact_point", f.wall_contact_point, "m", layout);
+  if (impl_->options.write_xdmf) {
+    const ViewerDatasets viewer = viewer_datasets(f, path);
+    write_rows(at, "point_rows", viewer.point_rows, "1", layout);
+    write_rows(at, "contact_rows", viewer.contact_rows, "1", layout);
+    write_rows(at, "contact_normal_force", viewer.contact_normal_force, "N", layout);
+  }
   write_attribute(at, "time", f.time);  // last: marks the frame complete
   group.reset();
   if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path + ": cannot flush");
 
-  impl_->written.push_back({f.step, f.time, f.id.size()});
+  impl_->written.push_back({f.step, f.time, f.id.size(), f.contact_ids.size(), impl_->options.write_xdmf});
   if (impl_->options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// XDMF 3 description of the frames so ParaView opens them as a point-cloud time series.
+// XDMF 3 description of the frames for ParaView's Xdmf3 readers: per frame, the
+// particles (one Polyvertex cell each) and the pair contacts (one line each).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -10,6 +11,8 @@ struct XdmfFrame {
   std::int64_t step;
   double time;
   std::size_t particles;
+  std::size_t contacts = 0;
+  bool viewer_datasets = false;  // the frame has point_rows, contact_rows, contact_normal_force
 };
 
 // Writes atomically (temporary file + rename) so a viewer never sees half a file.

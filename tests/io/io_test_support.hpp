@@ -64,7 +64,9 @@ inline Frame sample_frame(std::int64_t step, std::size_t n, std::size_t contacts
   }
   for (std::size_t c = 0; c < contacts; ++c) {
     const double x = static_cast<double>(c) + 0.1;
-    f.contact_ids.push_back({static_cast<std::int64_t>(c), static_cast<std::int64_t>(c + 1)});
+    // Ids of the frame's particles (the writer checks them), several contacts per particle.
+    const std::size_t a = n > 0 ? c % n : 0, b = n > 0 ? (c + 1) % n : 0;
+    f.contact_ids.push_back({static_cast<std::int64_t>(1000 + a), static_cast<std::int64_t>(1000 + b)});
     f.contact_force.push_back({x / 3.0, x / 7.0, -x / 9.0});
     f.contact_branch.push_back({1e-4 / x, 2e-4, -3e-4 / (x + 1.0)});
   }
