@@ -36,6 +36,8 @@ foreach(dir io analysis)
   endif()
 endforeach()
 
+include(cmake/Install.cmake)
+
 if(DILATANT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

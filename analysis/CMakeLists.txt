@@ -16,7 +16,8 @@ add_library(dilatant_analysis STATIC
   src/write_outputs.cpp
   src/profile_h5.cpp
   src/reference_fits.cpp)
-target_include_directories(dilatant_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(dilatant_analysis PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(dilatant_analysis PUBLIC dilatant_io Eigen3::Eigen TBB::tbb
                                          PRIVATE tomlplusplus::tomlplusplus dilatant_warnings)
 if(TARGET hdf5::hdf5)
@@ -28,6 +29,7 @@ endif()
 
 add_executable(dilatant-analyze app/dilatant_analyze.cpp)
 target_link_libraries(dilatant-analyze PRIVATE dilatant_analysis CLI11::CLI11 dilatant_version dilatant_warnings)
-# The plot script is found next to the sources unless --plot-script says otherwise.
-target_compile_definitions(dilatant-analyze PRIVATE
-  DILATANT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_profiles.py")
+# The plot script is found relative to the executable, in ../share/dilatant/ (the
+# install prefix's, or the build tree's copy made here), unless --plot-script says otherwise.
+configure_file(plot_profiles.py ${PROJECT_BINARY_DIR}/share/dilatant/plot_profiles.py COPYONLY)
+configure_file(python/dilatant_frames.py ${PROJECT_BINARY_DIR}/share/dilatant/python/dilatant_frames.py COPYONLY)

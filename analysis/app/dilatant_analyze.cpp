@@ -4,6 +4,7 @@
 #include <tbb/task_arena.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <initializer_list>
 #include <cstdio>
@@ -11,6 +12,7 @@
 
 #include "dilatant/analysis/pipeline.hpp"
 #include "dilatant/version.hpp"
+#include "plot_script_path.hpp"
 
 using namespace dilatant::analysis;
 
@@ -59,7 +61,7 @@ int main(int argc, char** argv) {
   std::size_t bootstrap = 0, positions = 0;
   std::uint64_t seed = 0;
   int threads = 0;
-  std::string layout, reference, python, plot_script;
+  std::string layout, reference, python, plot_script = default_plot_script();
 
   app.add_option("frames", config.inputs, "frame files (HDF5) to analyse")->required()->check(CLI::ExistingFile);
   app.add_option("--out", config.out_dir, "output directory")->required();
@@ -82,12 +84,12 @@ int main(int argc, char** argv) {
   app.add_flag("--overwrite", config.overwrite, "replace existing outputs in --out");
   app.add_flag("--plot", config.plot, "also draw the figures (runs plot_profiles.py)");
   app.add_option("--python", python, "Python with matplotlib (default /usr/bin/python3)");
-  app.add_option("--plot-script", plot_script, "path to plot_profiles.py");
+  app.add_option("--plot-script", plot_script, "path to plot_profiles.py")->capture_default_str();
   app.set_version_flag("--version", dilatant::version_line("dilatant-analyze"));
   CLI11_PARSE(app, argc, argv);
 
   try {
-    config.plot_script = DILATANT_PLOT_SCRIPT;
+    config.plot_script = plot_script;
     if (!config_file.empty()) load_toml_config(config_file, config);
     if (app.count("--window")) config.window = FrameWindow::parse(window);
     if (app.count("--layout")) config.layout = layout;
@@ -118,6 +120,9 @@ int main(int argc, char** argv) {
     print_summary(result, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     std::printf("wrote %s/profiles.csv, profiles.h5, fits.json\n", config.out_dir.c_str());
     if (config.plot) {
+      if (!std::filesystem::exists(config.plot_script))
+        throw std::runtime_error("--plot: no plot script at " + config.plot_script +
+                                 " (give its path with --plot-script or [plot] script)");
       std::fflush(stdout);  // keep our summary ahead of the script's output
       const int status = run_plot_script(config);
       if (status != 0) {

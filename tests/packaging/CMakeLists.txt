@@ -10,3 +10,10 @@ foreach(exe ${version_executables})
   set_tests_properties(version_${exe} PROPERTIES
                        PASS_REGULAR_EXPRESSION "^${exe} ${PROJECT_VERSION} \\(git [^)]+\\)\n$")
 endforeach()
+
+# The install and the exported CMake package, used from outside the tree (a few seconds:
+# the consumer's one file is compiled without optimisation).
+add_test(NAME packaging_install_and_consume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(packaging_install_and_consume PROPERTIES TIMEOUT 300)

@@ -18,5 +18,8 @@ set_tests_properties(python_small_run PROPERTIES FIXTURES_SETUP small_run)
 
 add_test(NAME python_xdmf_sidecar
          COMMAND ${DILATANT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_test.py ${small_run}/cell)
-set_tests_properties(python_xdmf_sidecar PROPERTIES
+add_test(NAME python_frames_module
+         COMMAND ${DILATANT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/frames_module_test.py
+                 ${PROJECT_BINARY_DIR}/share/dilatant/python ${small_run}/cell ${small_run}/analysis)
+set_tests_properties(python_xdmf_sidecar python_frames_module PROPERTIES
                      FIXTURES_REQUIRED small_run SKIP_RETURN_CODE 77 TIMEOUT 300)
