@@ -9,7 +9,7 @@ import os
 import time
 
 PAPER = dict(phi_c=0.592, A=0.127, mu_s=0.374, I_0=0.767, mu_2=1.075)
-# the reproduction criteria of PAPER.md (I_0, mu_2 weakly constrained: no criterion)
+# the reproduction criteria of docs/study.md (I_0, mu_2 weakly constrained: no criterion)
 CRITERIA = dict(phi_c=("abs", 0.01), A=("rel", 0.25), mu_s=("abs", 0.03))
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BEGIN = "<!-- GENERATED:BEGIN (reproduction/report.py rewrites this block) -->"

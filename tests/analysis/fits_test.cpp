@@ -10,7 +10,7 @@
 namespace dilatant::analysis {
 namespace {
 
-// The paper's constants (PAPER.md, Figs. 2 and 4).
+// The paper's constants (docs/study.md, Figs. 2 and 4).
 constexpr double phi_c = 0.592, A = 0.127, mu_s = 0.374, I_0 = 0.767, mu_2 = 1.075;
 
 TEST(Fits, LinearPhiRecoversConstants) {

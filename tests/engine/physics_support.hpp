@@ -1,6 +1,6 @@
 #pragma once
-// Shared helpers for the engine's physics tests: the study's material (PHYSICS.md
-// Table 1), a counter-based random generator, and the split of a recorded contact
+// Shared helpers for the engine's physics tests: the study's material (docs/physics.md
+// section 7), a counter-based random generator, and the split of a recorded contact
 // force into its normal and tangential parts.
 #include <cmath>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Head-on collisions with the study's material (PHYSICS.md section 6): stiffness and
+// Head-on collisions with the study's material (docs/physics.md section 7): stiffness and
 // damping constants, contact duration and restitution, for particle pairs, a
 // particle against a planar wall and against a frozen wall particle, and hertz
 // against its analytic (e = 1) and numerically integrated (e = 0.1) durations.
@@ -12,7 +12,7 @@
 // checked twice:
 //   - at the study's dt = 1 us: the contact lasts t_c within one step, and the
 //     rebound equals an independent replay of the same discrete velocity-Verlet
-//     recurrence in one dimension (this pins the step order of PHYSICS.md section 4);
+//     recurrence in one dimension (this pins the step order of docs/physics.md section 5);
 //   - at dt = 10 ns (t_c/dt > 1000), where the integrator error is below 0.3 %
 //     (measured convergence: 0.0797 at 1 us, 0.0969 at 100 ns, 0.0996 at 20 ns,
 //     0.0999 at 10 ns), the rebound is e within 1 % and the duration t_c within a step.
@@ -44,7 +44,7 @@ struct HeadOn {
 struct Outcome {
   double restitution;    // separation speed / approach speed
   int touching_steps;    // steps whose force evaluation found the contact
-  double meff, reff;     // m*, R* of the contact (PHYSICS.md section 1)
+  double meff, reff;     // m*, R* of the contact (docs/physics.md section 1)
   double x1_start, x2_start;  // x of the moving particle and of the partner (or wall)
 };
 
@@ -153,7 +153,7 @@ double replay_hooke(const HeadOn& h, const Outcome& o, double kn, double gamma_n
 struct TableRow {
   const char* name;
   HeadOn setup;
-  double kn, gamma_n, tc;  // PHYSICS.md section 6, as printed
+  double kn, gamma_n, tc;  // docs/physics.md section 7, as printed
 };
 
 std::vector<TableRow> table_rows() {

@@ -1,4 +1,4 @@
-// Oblique impacts (PHYSICS.md section 3): the tangential history model with its
+// Oblique impacts (docs/physics.md section 4): the tangential history model with its
 // Coulomb limit, against a plane wall and between two particles, in the sticking
 // and the sliding regime; and the tangential history carried bit for bit across a
 // forced neighbour rebuild and a reorder.
@@ -35,7 +35,7 @@ struct Impact {
 };
 
 // Tangential velocity of the contact point of i relative to j (or the wall):
-// vt + en x (cri w_i + crj w_j), with the kinematics of PHYSICS.md section 3.
+// vt + en x (cri w_i + crj w_j), with the kinematics of docs/physics.md section 4.
 Vec3d slip(const Vec3d& en, double deltan, const Vec3d& vr, const Vec3d& wi, double ri, const Vec3d& wj, double rj) {
   const double vn = dot(vr, en);
   const Vec3d vt = vr - vn * en;

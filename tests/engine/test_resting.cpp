@@ -1,4 +1,4 @@
-// A sphere resting under gravity (PHYSICS.md sections 2, 2b, 4, 5): after the
+// A sphere resting under gravity (docs/physics.md sections 2, 3, 5, 6): after the
 // bounce is damped out, the overlap is the static one, mg/kn for hooke (with the
 // wall's or the frozen partner's kn) and (3mg/(4 Y* sqrt(R*)))^(2/3) for hertz.
 //

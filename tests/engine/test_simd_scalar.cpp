@@ -1,4 +1,4 @@
-// The SIMD kernels against the scalar reference (STYLE.md: the T = double
+// The SIMD kernels against the scalar reference (the T = double
 // instantiation is the reference). Both are the same template, built with
 // -ffp-contract=off, using only IEEE-exact operations (+ - * / sqrt, abs, select),
 // so they must agree bit for bit, not merely to a tolerance:

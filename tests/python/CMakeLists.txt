@@ -23,3 +23,7 @@ add_test(NAME python_frames_module
                  ${PROJECT_BINARY_DIR}/share/dilatant/python ${small_run}/cell ${small_run}/analysis)
 set_tests_properties(python_xdmf_sidecar python_frames_module PROPERTIES
                      FIXTURES_REQUIRED small_run SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+add_test(NAME doc_references
+         COMMAND ${DILATANT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/doc_references_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(doc_references PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,7 +1,7 @@
 #pragma once
 // What happens to a block of particles once every force task that reads it has
-// summed its pair forces: the rest of the step, in LIGGGHTS's order (PHYSICS.md
-// section 4) — the pair forces it receives as j from earlier tasks, gravity, the
+// summed its pair forces: the rest of the step, in LIGGGHTS's order (docs/physics.md
+// section 5) — the pair forces it receives as j from earlier tasks, gravity, the
 // walls, the half kick(s) and, within a run, the next step's drift and skin check.
 // Each part is its own loop over the block (128 particles, in L1), so that the
 // plain ones vectorise. Each particle gets the same arithmetic whichever thread

@@ -126,7 +126,7 @@ class PairContacts {
       friction_[k] = materials_[static_cast<std::size_t>(p.material[a] * material_count_ + p.material[b])].friction;
     }
   }
-  /// The law constants of slot k, from its particles and materials (PHYSICS.md).
+  /// The law constants of slot k, from its particles and materials (docs/physics.md).
   void set_law_constants(std::size_t k, const NeighborList& nl, const ParticleStore& p, const ForceSettings& s);
 
   // The combined materials (set_materials).

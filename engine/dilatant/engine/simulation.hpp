@@ -1,6 +1,6 @@
 #pragma once
 // One DEM run: particles, walls and contact state advanced by velocity Verlet in
-// the step order of LIGGGHTS (PHYSICS.md section 4):
+// the step order of LIGGGHTS (docs/physics.md section 5):
 //   1. half kick + drift (kinematic particles and translating walls move at their velocity)
 //   2. neighbour rebuild if any particle moved more than skin/2 (sort for locality, carry histories)
 //   3. forces: pairs, then gravity, then walls

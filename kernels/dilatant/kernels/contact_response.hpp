@@ -1,7 +1,7 @@
 #pragma once
 // Force and torques of one contact given its geometry and kinematics: the normal
 // model, then LIGGGHTS's tangential `history` model with a Coulomb limit
-// (PHYSICS.md section 3). Shared by particle pairs and walls, for T = double and
+// (docs/physics.md section 4). Shared by particle pairs and walls, for T = double and
 // T = simd::Batch alike.
 #include "dilatant/kernels/contact_settings.hpp"
 #include "dilatant/kernels/normal_response.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// LIGGGHTS `model hertz` (PHYSICS.md section 2b): stiffness grows with the contact
+// LIGGGHTS `model hertz` (docs/physics.md section 3): stiffness grows with the contact
 // radius a = sqrt(R* deltan), so only R*, m* and the material values are constant.
 #include <array>
 #include <cmath>

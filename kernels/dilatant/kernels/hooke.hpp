@@ -1,5 +1,5 @@
 #pragma once
-// LIGGGHTS `model hooke` with characteristic velocity (PHYSICS.md section 2).
+// LIGGGHTS `model hooke` with characteristic velocity (docs/physics.md section 2).
 #include <array>
 #include <cmath>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Material properties and the effective (pair) values of PHYSICS.md section 1.
+// Material properties and the effective (pair) values of docs/physics.md section 1.
 namespace dilatant {
 
 struct Material {

@@ -1,5 +1,5 @@
 #pragma once
-// The study's pseudo-2D hopper (PAPER.md d): two inclined planar walls of the
+// The study's pseudo-2D hopper (docs/study.md, geometry (d)): two inclined planar walls of the
 // particle material meeting an outlet of width W at z = 0 (origin at the outlet
 // centre), periodic in y (8 mm) and periodic in z, so particles leaving the outlet
 // fall through the space below it and re-enter at the top: the study's recycling.

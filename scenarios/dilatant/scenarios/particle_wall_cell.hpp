@@ -1,5 +1,5 @@
 #pragma once
-// The study's three cells between particle walls (PAPER.md a-c), periodic in x and y:
+// The study's three cells between particle walls (docs/study.md, geometries (a)-(c)), periodic in x and y:
 //   shear_cell          top wall slides at Vw in x and floats in z under Pw; no gravity
 //   shear_cell_gravity  the same with gravity along -z (Pw 200 Pa, Vw 4 m/s)
 //   chute               both walls fixed; gravity along x, parallel to them. Before the

@@ -1,5 +1,5 @@
 #pragma once
-// The study's fits (PAPER.md "Results"): the linear dilatancy law phi = phi_c - A I by
+// The study's fits (docs/study.md "Results"): the linear dilatancy law phi = phi_c - A I by
 // ordinary least squares, and mu(I) = mu_s + (mu_2 - mu_s)/(I_0/I + 1) by nonlinear
 // least squares (Levenberg-Marquardt). Each constant gets an analytic standard error
 // and a bootstrap one (resampling the positions with a counter-based RNG).

@@ -1,5 +1,5 @@
 #pragma once
-// Lucy kernel (PHYSICS.md section 7): W(u) = 105/(16 pi c^3) (1 - 6x^2 + 8x^3 - 3x^4),
+// Lucy kernel (docs/physics.md section 8): W(u) = 105/(16 pi c^3) (1 - 6x^2 + 8x^3 - 3x^4),
 // x = |u|/c < 1, normalised so that its integral over space is 1.
 #include <Eigen/Core>
 #include <cmath>
@@ -34,7 +34,7 @@ class LucyKernel {
   }
 
   // psi = int_0^1 W(u0 + s b) ds, the weight of a contact whose branch b runs through
-  // the kernel (PHYSICS.md section 7), evaluated in closed form: exact, not quadrature.
+  // the kernel (docs/physics.md section 8), evaluated in closed form: exact, not quadrature.
   double line_integral(const Eigen::Vector3d& u0, const Eigen::Vector3d& b) const;
 
  private:

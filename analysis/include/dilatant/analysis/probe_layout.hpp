@@ -1,5 +1,5 @@
 #pragma once
-// Where the fields are measured (PAPER.md "Measurement"): probe points grouped into
+// Where the fields are measured (docs/study.md "Measurement"): probe points grouped into
 // positions; each position's value is the average over its points.
 #include <Eigen/Core>
 #include <optional>
