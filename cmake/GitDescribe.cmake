@@ -2,9 +2,14 @@
 # dilatant::git_describe(), from `git describe` of SOURCE_DIR; "unknown" when there is
 # no git or no repository (a tarball). OUT is rewritten only when the text changes,
 # so an unchanged tree recompiles nothing.
-execute_process(COMMAND git -C "${SOURCE_DIR}" describe --tags --always --dirty
-                OUTPUT_VARIABLE describe OUTPUT_STRIP_TRAILING_WHITESPACE
-                RESULT_VARIABLE status ERROR_QUIET)
+# Only the source tree's own repository: a tarball unpacked inside some other git
+# checkout must not report that checkout's commit.
+set(status 1)
+if(EXISTS "${SOURCE_DIR}/.git")
+  execute_process(COMMAND git -C "${SOURCE_DIR}" describe --tags --always --dirty
+                  OUTPUT_VARIABLE describe OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE status ERROR_QUIET)
+endif()
 if(NOT status EQUAL 0 OR describe STREQUAL "")
   set(describe "unknown")
 endif()

@@ -17,3 +17,10 @@ add_test(NAME packaging_install_and_consume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(packaging_install_and_consume PROPERTIES TIMEOUT 300)
+
+# A tree without git (a release tarball): the describe is "unknown", not an error.
+set(no_git ${CMAKE_CURRENT_BINARY_DIR}/no-git)
+add_test(NAME version_without_git
+         COMMAND bash -c "rm -rf '${no_git}' && mkdir -p '${no_git}' && \
+'${CMAKE_COMMAND}' -DSOURCE_DIR='${no_git}' -DOUT='${no_git}/git_describe.cpp' \
+-P '${PROJECT_SOURCE_DIR}/cmake/GitDescribe.cmake' && grep -q 'return \"unknown\";' '${no_git}/git_describe.cpp'")

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Nothing in the repository cites a document it does not contain: every NAME.md a
+"""Nothing in the repository cites a document it does not contain: every *.md file a
 tracked file mentions exists (from the repository's root or the citing file's
 directory), except the outputs scripts write at run time (listed below).
 
