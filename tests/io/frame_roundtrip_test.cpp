@@ -129,6 +129,39 @@ TEST(FrameRoundTrip, XdmfSidecarListsEveryFrame) {
   EXPECT_NE(xml.find("NumberOfElements=\"6\""), std::string::npos);
 }
 
+// Resuming a file whose frames lack the viewer datasets (written before they existed,
+// or with the sidecar off): those frames keep the plain point cloud, the new ones get
+// the Polyvertex connectivity and the contact lines, with the counts read back.
+TEST(FrameRoundTrip, XdmfSidecarOfAResumedFileWithoutViewerDatasets) {
+  ScratchDir dir;
+  const std::string path = dir.file("frames.h5");
+  {
+    WriterOptions no_sidecar;
+    no_sidecar.write_xdmf = false;
+    FrameWriter writer(path, sample_metadata(), no_sidecar);
+    writer.append(sample_frame(1, 5, 3, 0));
+  }
+  WriterOptions append;
+  append.mode = OpenMode::append;
+  {
+    FrameWriter writer(path, RunMetadata{}, append);
+    writer.append(sample_frame(2, 5, 4, 0));
+  }
+  FrameWriter reopened(path, RunMetadata{}, append);  // rewrites the sidecar from the file alone
+  std::ifstream in(reopened.xdmf_path());
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string xml = text.str();
+  EXPECT_EQ(xml.find("frames.h5:/frames/0000000001/point_rows"), std::string::npos);
+  EXPECT_EQ(xml.find("frames.h5:/frames/0000000001/contact_rows"), std::string::npos);
+  EXPECT_NE(xml.find("frames.h5:/frames/0000000002/point_rows"), std::string::npos);
+  EXPECT_NE(xml.find("<DataItem Dimensions=\"4 2\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">"
+                     "frames.h5:/frames/0000000002/contact_rows"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("Polyline\" NumberOfElements=\"4\""), std::string::npos);
+}
+
 TEST(FrameRoundTrip, WriterRejectsInconsistentLengths) {
   ScratchDir dir;
   FrameWriter writer(dir.file("frames.h5"), sample_metadata());
