@@ -13,6 +13,7 @@ endif()
 option(DILATANT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DILATANT_BUILD_BENCH "Build the Google Benchmark suite" ON)
 
+include(GNUInstallDirs)
 include(cmake/SimdArch.cmake)
 include(cmake/Warnings.cmake)
 
@@ -26,6 +27,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # Debian: nlohmann-json3-dev
 
+add_subdirectory(version)
 add_subdirectory(kernels)
 add_subdirectory(engine)
 add_subdirectory(scenarios)
@@ -34,6 +36,8 @@ foreach(dir io analysis)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+include(cmake/Install.cmake)
 
 if(DILATANT_BUILD_TESTS)
   enable_testing()

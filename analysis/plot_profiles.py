@@ -60,6 +60,8 @@ def draw_points(ax, profiles, quantity):
             ax.errorbar(s["I"][sel], s[quantity][sel], xerr=np.nan_to_num(s["I_se"][sel]),
                         yerr=np.nan_to_num(s[quantity + "_se"][sel]), fmt="none", ecolor=colour,
                         elinewidth=0.5, alpha=0.6, zorder=1)
+            # The series' first drawn group carries its name, so a series whose markers
+            # are all filled (all below mu_s) is still in the legend.
             ax.plot(s["I"][sel], s[quantity][sel], marker, mfc=face, mec=colour, ms=5, zorder=2,
                     label=None if labelled else name)
             labelled = True
@@ -73,11 +75,12 @@ def curve_range(fit):
     return np.geomspace(lo, hi, 200) if hi > lo else np.array([lo])
 
 
-def reference_range(profiles):
+def reference_range(profiles, padding=1.25):
+    """I values spanning the data, widened by `padding` each way (the reference lines)."""
     values = np.concatenate([s["I"][np.isfinite(s["I"]) & (s["I"] > 0)] for s in profiles.values()])
     if values.size == 0:
         return np.array([1e-3, 1.0])
-    return np.geomspace(values.min() * 0.8, values.max() * 1.25, 200)
+    return np.geomspace(values.min() / padding, values.max() * padding, 200)
 
 
 # Line style per fit status: a poorly constrained fit dotted, a failed one not drawn.
@@ -99,28 +102,33 @@ def draw_fit(ax, fit, curve, label):
         ax.plot([], [], " ", label=f"fit {status}: no curve")
 
 
-def figure(profiles, fits, quantity, out_path):
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+def draw_panel(ax, profiles, fits, quantity):
+    """One panel: the points, the fit (by its status, over its points' I range), the reference lines a little wider."""
     I = reference_range(profiles)
     ref = fits["classification"]
+    draw_points(ax, profiles, quantity)
+    if quantity == "phi":
+        p = fits["phi_I"]
+        draw_fit(ax, p, lambda x: p["phi_c"] - p["A"] * x,
+                 f"$\\phi_c$={p['phi_c']:.3f}, A={p['A']:.3f}" if fit_status(p) != "failed" else "")
+        if ref["source"] != "fit":
+            ax.plot(I, ref["ref_phi_c"] - ref["ref_A"] * I, "k--", lw=1, label="reference")
+        ax.set_ylabel(r"$\phi$")
+    else:
+        m = fits["mu_I"]
+        draw_fit(ax, m, lambda x: m["mu_s"] + (m["mu_2"] - m["mu_s"]) / (m["I_0"] / x + 1),
+                 f"$\\mu_s$={m['mu_s']:.3f}, $I_0$={m['I_0']:.3g}, $\\mu_2$={m['mu_2']:.3f}"
+                 if fit_status(m) != "failed" else "")
+        if ref["source"] != "fit":
+            ax.plot(I, ref["ref_mu_s"] + (ref["ref_mu_2"] - ref["ref_mu_s"]) / (ref["ref_I_0"] / I + 1), "k--",
+                    lw=1, label="reference")
+        ax.set_ylabel(r"$\mu$")
+
+
+def figure(profiles, fits, quantity, out_path):
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, log in zip(axes, (False, True)):
-        draw_points(ax, profiles, quantity)
-        if quantity == "phi":
-            p = fits["phi_I"]
-            draw_fit(ax, p, lambda x: p["phi_c"] - p["A"] * x,
-                     f"$\\phi_c$={p['phi_c']:.3f}, A={p['A']:.3f}" if fit_status(p) != "failed" else "")
-            if ref["source"] != "fit":
-                ax.plot(I, ref["ref_phi_c"] - ref["ref_A"] * I, "k--", lw=1, label="reference")
-            ax.set_ylabel(r"$\phi$")
-        else:
-            m = fits["mu_I"]
-            draw_fit(ax, m, lambda x: m["mu_s"] + (m["mu_2"] - m["mu_s"]) / (m["I_0"] / x + 1),
-                     f"$\\mu_s$={m['mu_s']:.3f}, $I_0$={m['I_0']:.3g}, $\\mu_2$={m['mu_2']:.3f}"
-                     if fit_status(m) != "failed" else "")
-            if ref["source"] != "fit":
-                ax.plot(I, ref["ref_mu_s"] + (ref["ref_mu_2"] - ref["ref_mu_s"]) / (ref["ref_I_0"] / I + 1), "k--",
-                        lw=1, label="reference")
-            ax.set_ylabel(r"$\mu$")
+        draw_panel(ax, profiles, fits, quantity)
         ax.set_xlabel(r"$I$")
         if log:
             ax.set_xscale("log")

@@ -19,6 +19,7 @@
 #include "dilatant/scenarios/frame_capture.hpp"
 #include "dilatant/scenarios/progress.hpp"
 #include "dilatant/scenarios/series_file.hpp"
+#include "dilatant/version.hpp"
 
 namespace dilatant {
 
@@ -208,6 +209,17 @@ int Run::execute() {
 
   if (options_.resume) {
     const int64_t step = latest_checkpoint_step(paths_);
+    // A finished run asked for fewer steps than it has: refuse, rather than exit 0 as
+    // if the shorter run had been made (docs/scenarios.md, "Command line").
+    if (step > params_.end_step) {
+      throw ConfigError("--resume: the run in " + paths_.dir + " is at step " + std::to_string(step) +
+                        " already, past the requested end at step " + std::to_string(params_.end_step) + " (" +
+                        config_.source_of("run.steps") + "): nothing to do; ask for more (--steps or --duration) " +
+                        "to continue it");
+    }
+    if (step == params_.end_step && !options_.quiet)
+      std::fprintf(stderr, "%s: the run in %s already reached step %lld: nothing to run\n", scenario_.name().c_str(),
+                   paths_.dir.c_str(), static_cast<long long>(step));
     const RunState state = RunState::load(paths_.state(step));
     setup_.domain = state.domain();
     setup_.gravity = state.gravity();
@@ -296,6 +308,7 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
   auto* resume = app.add_flag("--resume", o.resume, "continue the run in --out from its last checkpoint");
   app.add_flag("--overwrite", o.overwrite, "replace an earlier run's outputs in --out")->excludes(resume);
   app.add_flag("--print-config", o.print_config, "print the resolved configuration and exit");
+  app.set_version_flag("--version", version_line(program));
   CLI11_PARSE(app, argc, argv);
 
   try {
