@@ -16,6 +16,7 @@ add_library(dilatant_scenario_runner STATIC
   run_state.cpp
   frame_capture.cpp
   series_file.cpp
+  slab_profiles.cpp
   progress.cpp
   runner.cpp
   particle_wall_cell.cpp

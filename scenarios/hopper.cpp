@@ -10,6 +10,7 @@
 #include "dilatant/scenarios/lammps_data.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 #include "dilatant/scenarios/packing.hpp"
+#include "dilatant/scenarios/slab_profiles.hpp"
 
 namespace dilatant {
 
@@ -49,6 +50,13 @@ class Hopper : public Scenario {
     c.add_real("hopper.settle_gravity", 50.0, "m/s^2", "gravity that settles the fill with the outlet closed",
                Range::positive());
     c.add_real3("hopper.gravity", {0, 0, -9.81}, "m/s^2", "gravity during the discharge");
+    c.add_integer("hopper.series_slabs", 8,
+                  "slabs along z in the column above the outlet (|x| < W/2) whose phi and mean vz each series row "
+                  "records (phi_slab_k, vz_slab_k; 0: none)",
+                  Range::closed(0, 64));
+    c.add_real("hopper.series_slab_height", 0.04, "m",
+               "height of that column above the outlet (at most half of hopper.wall_height is used)",
+               Range::positive());
     c.add_text("hopper.import", "",
                "LIGGGHTS/LAMMPS dump to start from instead of filling (every particle free; the box and walls "
                "come from the hopper.* keys; particles.count is ignored)");
@@ -169,11 +177,23 @@ class Hopper : public Scenario {
 
   void start(Simulation& sim, const Config& c) override {
     wall_height_ = c.real("hopper.wall_height");
+    // A fixed column (from the keys, not from the state: a resumed run writes the same
+    // columns); its x edges cut spheres by their centres, a small bias for a steadiness test.
+    slabs_.slabs = static_cast<std::size_t>(c.integer("hopper.series_slabs"));
+    slabs_.z_lo = 0;
+    slabs_.z_hi = std::min(c.real("hopper.series_slab_height"), 0.5 * wall_height_);
+    slabs_.x_lo = -0.5 * c.real("hopper.outlet_width");
+    slabs_.x_hi = 0.5 * c.real("hopper.outlet_width");
+    slabs_.area = c.real("hopper.outlet_width") * sim.domain().length(1);
+    slabs_.velocity_axis = 2;
     remember_heights(sim);
   }
 
   std::vector<std::string> series_columns() const override {
-    return {"particles", "below_outlet", "discharge_rate", "fill_height", "mean_velocity_z", "kinetic_energy"};
+    std::vector<std::string> out{"particles",       "below_outlet",  "discharge_rate", "fill_height",
+                                 "mean_velocity_z", "kinetic_energy"};
+    for (std::string& column : slab_columns(slabs_.slabs, 2)) out.push_back(std::move(column));
+    return out;
   }
 
   std::vector<double> series_row(const Simulation& sim) override {
@@ -198,8 +218,10 @@ class Hopper : public Scenario {
       std::nth_element(heights.begin(), heights.begin() + static_cast<std::ptrdiff_t>(k), heights.end());
       fill = heights[k];
     }
-    return {static_cast<double>(s.size()), below, interval > 0 ? crossed / interval : 0, fill,
-            free > 0 ? vz / free : 0, sim.kinetic_energy()};
+    std::vector<double> row{static_cast<double>(s.size()), below, interval > 0 ? crossed / interval : 0, fill,
+                            free > 0 ? vz / free : 0, sim.kinetic_energy()};
+    append_slab_profiles(s, slabs_, row);
+    return row;
   }
 
  private:
@@ -216,6 +238,7 @@ class Hopper : public Scenario {
   }
 
   std::vector<char> above_;
+  SlabLayout slabs_;
   double last_time_ = 0, wall_height_ = 0;
 };
 

@@ -6,6 +6,7 @@
 
 #include "dilatant/scenarios/packing.hpp"
 #include "dilatant/scenarios/sheared_bed.hpp"
+#include "dilatant/scenarios/slab_profiles.hpp"
 
 namespace dilatant {
 
@@ -40,6 +41,10 @@ class ParticleWallCell : public Scenario {
                     : kind_ == CellKind::chute    ? Real3{5.0, 0, 0}
                                                   : Real3{0, 0, -9.81};
     c.add_real3(p + "gravity", g, "m/s^2", "gravity during the run");
+    c.add_integer(p + "series_slabs", 8,
+                  "slabs between the walls whose phi and mean vx each series row records (phi_slab_k, vx_slab_k; "
+                  "0: none)",
+                  Range::closed(0, 64));
     if (kind_ == CellKind::chute) {
       // Preparation (docs/scenarios.md): the settled bed flows under the run's gravity
       // with the top wall floating under this pressure, then the wall is frozen, so the
@@ -135,6 +140,7 @@ class ParticleWallCell : public Scenario {
     std::sort(bottom_.begin(), bottom_.end());
     std::sort(top_.begin(), top_.end());
     area_ = sim.domain().length(0) * sim.domain().length(1);
+    slabs_ = static_cast<std::size_t>(c.integer(p + "series_slabs"));
     if (kind_ == CellKind::chute) return;
     pressure_ = c.real(p + "wall_pressure");
     velocity_x_ = c.real(p + "wall_velocity");
@@ -160,8 +166,10 @@ class ParticleWallCell : public Scenario {
   }
 
   std::vector<std::string> series_columns() const override {
-    return {"top_pressure",  "top_shear_stress", "bottom_pressure", "bottom_shear_stress",
-            "height",        "top_velocity_z",   "mean_velocity_x", "kinetic_energy"};
+    std::vector<std::string> out{"top_pressure", "top_shear_stress", "bottom_pressure", "bottom_shear_stress",
+                                 "height",       "top_velocity_z",   "mean_velocity_x", "kinetic_energy"};
+    for (std::string& column : slab_columns(slabs_, 0)) out.push_back(std::move(column));
+    return out;
   }
 
   std::vector<double> series_row(const Simulation& sim) override {
@@ -178,6 +186,7 @@ class ParticleWallCell : public Scenario {
                             height,      top_vz_,     free > 0 ? vx / free : 0, sim.kinetic_energy()};
     acc_[0] = acc_[1] = acc_[2] = acc_[3] = 0;
     samples_ = 0;
+    append_slab_profiles(s, slab_layout(sim), row);
     return row;
   }
 
@@ -248,6 +257,21 @@ class ParticleWallCell : public Scenario {
     s.domain.hi.z = std::max(s.domain.hi.z, z_top + 2 * run.diameter_max);
   }
 
+  // The slabs span the free bed: from the highest centre of the bottom wall to the
+  // lowest of the top wall (which floats), so each slab keeps its place in the bed.
+  SlabLayout slab_layout(const Simulation& sim) const {
+    SlabLayout l;
+    l.slabs = slabs_;
+    l.area = area_;
+    const ParticleStore& s = sim.particles();
+    double lo = -1e308, hi = 1e308;
+    for (int64_t id : bottom_) lo = std::max(lo, s.z[sim.index_of(id)]);
+    for (int64_t id : top_) hi = std::min(hi, s.z[sim.index_of(id)]);
+    l.z_lo = lo, l.z_hi = hi;
+    if (bottom_.empty() || top_.empty() || !(hi > lo)) l.z_lo = l.z_hi = 0;
+    return l;
+  }
+
   static WallSums sums(const Simulation& sim, const std::vector<int64_t>& ids) {
     WallSums w;
     const ParticleStore& s = sim.particles();
@@ -271,6 +295,7 @@ class ParticleWallCell : public Scenario {
   std::vector<int64_t> bottom_, top_;
   double area_ = 0, pressure_ = 0, velocity_x_ = 0, mass_ = 0, damping_time_ = 0;
   double top_vz_ = 0;
+  std::size_t slabs_ = 0;
   double acc_[4] = {0, 0, 0, 0};
   int64_t samples_ = 0;
 };

@@ -233,8 +233,8 @@ int Run::execute() {
     if (options_.overwrite) remove_earlier_outputs(paths_);
     meta.domain = frame_domain(setup_.domain, setup_.gravity, params_.material.density, params_.mean_diameter);
     frames_ = std::make_unique<io::FrameWriter>(paths_.frames(), meta);
+    scenario_.start(*sim_, config_);  // before the columns: they may depend on the started state (slabs)
     series_ = std::make_unique<SeriesFile>(paths_.series(), scenario_.series_columns());
-    scenario_.start(*sim_, config_);
     write_series_row();
     write_frame();
   }

@@ -71,6 +71,17 @@ TEST(Executables, ShearCellSmokeAndWallPressureSettlesToPw) {
     if (t[k] > 0.02 + 1e-9) sum += p[k], n += 1;
   ASSERT_GT(n, 10);
   EXPECT_NEAR(sum / n, 300.0, 30.0);
+  // The per-slab profiles (8 slabs between the walls): a sheared bed's phi lies between
+  // loose random packing and close packing in the middle slabs (a few hundred particles
+  // per slab, fluctuations of about 0.01), and vx grows from the fixed to the moving wall
+  // (the linear start at Vw = 1.5 m/s: about 1.3 m/s between the end slabs).
+  const std::vector<double> phi = series_column(dir / "out/series.csv", "phi_slab_3", nullptr);
+  const std::vector<double> v0 = series_column(dir / "out/series.csv", "vx_slab_0", nullptr);
+  const std::vector<double> v7 = series_column(dir / "out/series.csv", "vx_slab_7", nullptr);
+  ASSERT_EQ(phi.size(), p.size());
+  EXPECT_GT(phi.back(), 0.5);
+  EXPECT_LT(phi.back(), 0.66);
+  EXPECT_GT(v7.back() - v0.back(), 0.5);
 }
 
 TEST(Executables, ShearCellGravityHertzSmoke) {
@@ -197,6 +208,14 @@ TEST(Executables, HopperKeepsItsParticlesWhileDischarging) {
   double discharged = 0;
   for (double q : rate) discharged += q * 1e-3;  // kg per 1 ms row
   EXPECT_GT(discharged, 0.0);
+  // The column above the outlet (8 slabs of 1.9 mm up to 15 mm, half the walls; the
+  // fill is about 5 mm tall): the bottom slab drains downwards once the outlet opens,
+  // and the second holds a bed (phi well above 0.3).
+  const std::vector<double> vz = series_column(dir / "out/series.csv", "vz_slab_0", nullptr);
+  const std::vector<double> phi = series_column(dir / "out/series.csv", "phi_slab_1", nullptr);
+  ASSERT_EQ(vz.size(), count.size());
+  EXPECT_LT(vz.back(), 0.0);
+  EXPECT_GT(phi.front(), 0.3);
 }
 
 TEST(Executables, BoxDumpImportThenExportIsExact) {

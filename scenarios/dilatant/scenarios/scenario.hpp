@@ -41,6 +41,7 @@ class Scenario {
   /// kinematic velocities only (the free particles have begun the next step; see
   /// engine/dilatant/engine/kinematic_control.hpp).
   virtual void after_step(Simulation&) {}
+  /// The time-series columns; called after start (they may depend on the started state).
   virtual std::vector<std::string> series_columns() const = 0;
   /// One time-series row (averages since the last row where the scenario keeps them).
   virtual std::vector<double> series_row(const Simulation& sim) = 0;
