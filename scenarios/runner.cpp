@@ -103,7 +103,10 @@ void resolve_config(Config& config, const Options& o, const Paths& paths) {
 // Refuses to touch an earlier run unless asked (--overwrite or --resume).
 void prepare_output_dir(const Options& o, const Paths& paths) {
   if (o.resume) {
-    if (!fs::exists(paths.frames())) throw ConfigError(paths.frames() + ": nothing to resume (no frame file)");
+    // Without its frame file a checkpoint still continues (into a new frames.h5): a run
+    // continued on another machine from its stored checkpoint (reproduction/README.md).
+    if (!fs::exists(paths.frames()) && !fs::exists(paths.latest()))
+      throw ConfigError(paths.frames() + ": nothing to resume (no frame file, no checkpoint)");
     return;
   }
   if (fs::exists(paths.frames()) && !o.overwrite)

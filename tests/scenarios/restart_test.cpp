@@ -47,6 +47,22 @@ TEST(Restart, ResumedShearCellIsBitwiseTheUninterruptedRun) {
   EXPECT_EQ(read_text(dir / "a/series.csv"), read_text(dir / "b/series.csv"));
 }
 
+// A checkpoint carried to another machine without its frame file (the campaign stores
+// checkpoints, never frames): the continuation writes its frames into a new frames.h5
+// and the series is the uninterrupted run's.
+TEST(Restart, ResumesFromACheckpointWithoutItsFrameFile) {
+  ScratchDir dir;
+  ASSERT_EQ(run(dir, "dilatant-shear-cell", "--out " + (dir / "a") + cell_args + " --steps 6000").exit_code, 0);
+  ASSERT_EQ(run(dir, "dilatant-shear-cell", "--out " + (dir / "b") + cell_args + " --steps 4000").exit_code, 0);
+  std::filesystem::remove(dir / "b/frames.h5");
+  const Result r = run(dir, "dilatant-shear-cell", "--out " + (dir / "b") + " --resume --steps 6000 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_text(dir / "a/series.csv"), read_text(dir / "b/series.csv"));
+  const io::FrameReader a(dir / "a/frames.h5"), b(dir / "b/frames.h5");
+  ASSERT_EQ(b.steps(), (std::vector<int64_t>{5000, 6000}));  // frames every 1000 steps after 4000
+  for (int64_t step : b.steps()) EXPECT_EQ(a.read(step).position, b.read(step).position) << "step " << step;
+}
+
 TEST(Restart, HopperFramesAfterTheCheckpointAreRewrittenExactly) {
   ScratchDir dir;
   const std::string args =
