@@ -223,6 +223,8 @@ int Run::execute() {
     io::WriterOptions wo;
     wo.mode = io::OpenMode::append;
     wo.keep_frames_up_to = step;
+    // Used only when the frame file is gone and a new one starts (an existing one keeps its own).
+    meta.domain = frame_domain(setup_.domain, setup_.gravity, params_.material.density, params_.mean_diameter);
     frames_ = std::make_unique<io::FrameWriter>(paths_.frames(), meta, wo);
     series_ = std::make_unique<SeriesFile>(paths_.series(), state.get_int("run.series_bytes"));
     scenario_.start(*sim_, config_);

@@ -61,6 +61,9 @@ TEST(Restart, ResumesFromACheckpointWithoutItsFrameFile) {
   const io::FrameReader a(dir / "a/frames.h5"), b(dir / "b/frames.h5");
   ASSERT_EQ(b.steps(), (std::vector<int64_t>{5000, 6000}));  // frames every 1000 steps after 4000
   for (int64_t step : b.steps()) EXPECT_EQ(a.read(step).position, b.read(step).position) << "step " << step;
+  // The new file's metadata is complete: the analysis reads its mean diameter and gravity.
+  EXPECT_EQ(a.metadata().domain.mean_diameter, b.metadata().domain.mean_diameter);
+  EXPECT_EQ(a.metadata().domain.gravity, b.metadata().domain.gravity);
 }
 
 TEST(Restart, HopperFramesAfterTheCheckpointAreRewrittenExactly) {
