@@ -185,15 +185,39 @@ def budget(runs, states):
     worst = 0.0
     for r in runs:
         ph = r["phases"]
-        n = int(r["sets"].get("particles.count", 7400))
-        worst += n * (ph.spin_max + ph.record) / 1e-6 / rate
+        worst += r["particles"] * (ph.spin_max + ph.record) / r["timestep"] / rate
     return ["Median measured throughput per run: %.3g particle-steps/s (1 thread per run). Worst case "
             "(every run waiting its full spin-up limit) for all %d runs: %.0f core-s, i.e. %.0f min on 2 cores "
             "with 2 runs at a time (hopper settling, analysis and load from other processes not included)." % (
                 rate, len(runs), worst, worst / 2 / 60)]
 
 
-def write(out, runs, states, timings, doc_dir, quick=False):
+def block_fits_tables(block_fits):
+    """The fits from the stored per-frame profiles with their block-bootstrap errors, and
+    each run's correlation times and blocks (workflow/profile_fits.py)."""
+    if not block_fits:
+        return [], []
+    keys = ("phi_c", "A", "mu_s", "I_0", "mu_2")
+    fits = ["| group | " + " | ".join(keys) + " |", "|---|" + "---|" * len(keys)]
+    runs = ["| run | frames | frame interval [s] | tau phi [s] | tau I [s] | tau mu [s] | block [frames] | blocks |",
+            "|---|---|---|---|---|---|---|---|"]
+    for group in sorted(block_fits):
+        b = block_fits[group]
+        cells = []
+        for k in keys:
+            f = b["fits"].get(k)
+            cells.append("-" if not f else "%s +- %s" % (_g(f["value"]), _g(f["block_bootstrap_se"])
+                                                        if f["block_bootstrap_se"] is not None else "(too few blocks)"))
+        fits.append("| %s | %s |" % (group, " | ".join(cells)))
+        for name, r in sorted(b["runs"].items()):
+            t = r["autocorr_time"]
+            runs.append("| %s | %d | %s | %s | %s | %s | %d | %d%s |" % (
+                name, r["frames"], _g(r["frame_interval"]), _g(t["phi"]), _g(t["I"]), _g(t["mu"]), r["block_frames"],
+                r["blocks"], "" if r["enough_blocks"] else " (few)"))
+    return fits, runs
+
+
+def write(out, runs, states, timings, doc_dir, quick=False, profile=None, block_fits=None):
     an = os.path.join(out, "analysis")
     fits = _load(os.path.join(an, "shear", "fits.json"))
     shear_profiles = _profiles(os.path.join(an, "shear", "profiles.csv"))
@@ -201,7 +225,8 @@ def write(out, runs, states, timings, doc_dir, quick=False):
     missing = [r["name"] for r in runs if r["name"] not in done]
     L = []
     L.append("_Generated %s (analysis at dilatant %s) by `reproduction/run.sh%s` from %s; %d of %d runs finished%s._" % (
-        time.strftime("%Y-%m-%d %H:%M"), timings.get("git_commit", "?"), " --quick" if quick else "", (os.path.relpath(out, REPO)
+        time.strftime("%Y-%m-%d %H:%M"), timings.get("git_commit", "?"),
+        " --profile " + profile if profile else " --quick" if quick else "", (os.path.relpath(out, REPO)
         if out.startswith(REPO + os.sep) else out), len(done), len(runs), (" (not yet: " + ", ".join(missing) + ")") if missing else ""))
     L.append("")
     def section(title, rows, intro=None):
@@ -217,6 +242,14 @@ def write(out, runs, states, timings, doc_dir, quick=False):
     section("Fitted constants (shear cells pooled)", constants_table(fits) if fits else ["(no shear-cell fit yet)"])
     section("Runs", runs_table(runs, states, shear_profiles))
     section("Steady state and averaging", stationarity_table(runs, states))
+    bf, bruns = block_fits_tables(block_fits)
+    section("Fits with block-bootstrap errors (stored per-frame profiles)", bf,
+            "The same phi(I) and mu(I) fits from each run's stored per-frame profiles, the errors from "
+            "resampling blocks of frames at least ten correlation times long (workflow/profile_fits.py): "
+            "frames closer than their correlation time are not independent, unlike in the point bootstrap above.")
+    section("Correlation times of the recorded frames", bruns,
+            "Integrated autocorrelation times of each run's mean phi, I and mu over its probe positions, "
+            "frame by frame, and the blocks they give.")
     section(None, halves_table(an), "Convergence of the averaging window: each shear cell analysed over the first "
             "and the second half of its recording window separately.")
     import sensitivity  # noqa: E402 - reproduction/ is on sys.path (campaign.py)

@@ -1,4 +1,37 @@
 #!/bin/bash
-# The reproduction campaign: bash reproduction/run.sh [--quick] [--only NAME] [--out DIR] ...
-# (reproduction/README.md; --help for every option). Debian's python3 + numpy + matplotlib.
-exec /usr/bin/python3 "$(dirname "$(readlink -f "$0")")/campaign.py" "$@"
+# The reproduction campaign through Snakemake (reproduction/README.md):
+#   bash reproduction/run.sh [--quick | --profile quick|short|study] [--cores N] [--hours H]
+#        [--build-dir DIR] [--no-build] [--work DIR] [--results DIR] [--docdir DIR] [-- SNAKEMAKE ARGS]
+# Builds the executables into --build-dir (default build-repro/), then runs every rule
+# not yet done; --hours H stops the runs after H hours of wall time with their
+# checkpoints stored (exit status non-zero: rerun the same command to continue).
+set -euo pipefail
+here=$(dirname "$(readlink -f "$0")")
+repo=$(dirname "$here")
+profile=short; cores=2; build="$repo/build-repro"; no_build=0; hours=""; cfg=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) profile=quick ;;
+    --profile) profile=$2; shift ;;
+    --cores) cores=$2; shift ;;
+    --hours) hours=$2; shift ;;
+    --build-dir) build=$(readlink -f "$2"); shift ;;
+    --no-build) no_build=1 ;;
+    --work|--results|--docdir) cfg+=("${1#--}=$(readlink -f "$2")"); shift ;;
+    --) shift; break ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    *) echo "run.sh: unknown option $1 (see --help; snakemake options go after --)" >&2; exit 2 ;;
+  esac
+  shift
+done
+if [ "$no_build" = 0 ]; then
+  [ -f "$build/CMakeCache.txt" ] || cmake -S "$repo" -B "$build" -DDILATANT_BUILD_BENCH=OFF -DDILATANT_BUILD_TESTS=OFF >/dev/null
+  cmake --build "$build" -j "$cores" --target dilatant-shear-cell dilatant-shear-cell-gravity dilatant-chute \
+    dilatant-hopper dilatant-analyze >/dev/null
+fi
+if [ -n "$hours" ]; then
+  # Each run stops at its next frame once the deadline minus one frame interval's margin is reached.
+  cfg+=("deadline=$(python3 -c "import time; print(int(time.time() + 3600 * $hours))")" "margin=600")
+fi
+exec snakemake -s "$here/Snakefile" --cores "$cores" --keep-going --rerun-triggers mtime \
+  --directory "$here" --config profile="$profile" build="$build" "${cfg[@]}" "$@"

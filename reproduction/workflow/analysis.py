@@ -1,0 +1,110 @@
+"""The analysis steps of the campaign: dilatant-analyze over a group's frames, the
+constants, the figures and the report."""
+
+import os
+import subprocess
+import sys
+import time
+
+from . import runs as runlist, store
+
+HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# Analysis groups: (runs, extra dilatant-analyze options). "shear" pools every shear
+# cell for the fits; the others use its mu_s (--reference-fits) to classify points.
+GROUPS = {
+    "shear": None,
+    "other": ["gravity_hooke", "chute"],
+    "hertz": ["gravity_hooke", "gravity_hertz"],
+    "start": ["gravity_hooke", "gravity_hooke_linear"],
+    "hopper": ["hopper"],
+}
+
+
+# The groups whose fits are also made from the stored per-frame profiles (block bootstrap).
+BLOCK_FIT_GROUPS = ["shear", "other", "hopper"]
+
+
+def group_runs(group, runs):
+    if group in ("shear", "shear_first_half", "shear_second_half"):
+        return [r["name"] for r in runs if r["group"] == "shear"]
+    return list(GROUPS[group])
+
+
+def analyze_group(group, runs, bindir, work, results, bootstrap, threads, log=print):
+    """dilatant-analyze over the recorded frames of the group's runs (in the work
+    directory) into WORK/analysis/GROUP/."""
+    names = group_runs(group, runs)
+    frames = [store.load_json(os.path.join(results, n, "done.json"))["frames_recorded"] for n in names]
+    nrec = min(frames)
+    window, boot = "-%d:" % nrec, bootstrap
+    if group == "shear_first_half":
+        window, boot = "-%d:-%d" % (2 * (nrec // 2), nrec // 2), min(bootstrap, 50)
+    elif group == "shear_second_half":
+        window, boot = "-%d:" % (nrec // 2), min(bootstrap, 50)
+    out = os.path.join(work, "analysis", group)
+    cmd = [runlist.executable(bindir, "dilatant-analyze")] + [os.path.join(work, "runs", n, "frames.h5") for n in names]
+    cmd += ["--labels", ",".join(names), "--out", out, "--window", window, "--overwrite", "--bootstrap", str(boot),
+            "--threads", str(threads)]
+    if group == "hopper":
+        cmd += ["--layout", "hopper"]
+    if not group.startswith("shear"):
+        cmd += ["--reference-fits", os.path.join(work, "analysis", "shear", "fits.json")]
+    os.makedirs(out, exist_ok=True)
+    t = time.time()
+    with open(out + ".log", "w") as lf:
+        lf.write("$ " + " ".join(cmd) + "\n")
+        lf.flush()
+        rc = subprocess.call(cmd, stdout=lf, stderr=subprocess.STDOUT)
+    if rc != 0:
+        raise RuntimeError("dilatant-analyze for %s failed (%d, see %s.log)" % (group, rc, out))
+    wall = time.time() - t
+    timings_path = os.path.join(work, "timings.json")
+    timings = store.load_json(timings_path, {}) or {}
+    timings[group] = wall
+    store.save_json(timings_path, timings)
+    log("analysis %s: %d runs, %.1f s" % (group, len(names), wall))
+    return wall
+
+
+def constants(fits_path):
+    f = store.load_json(fits_path)
+    if not f:
+        return None
+    out = {}
+    for group, keys in (("phi_I", ("phi_c", "A")), ("mu_I", ("mu_s", "I_0", "mu_2"))):
+        g = f.get(group, {})
+        for k in keys:
+            out[k] = dict(value=g.get(k), uncertainty=g.get(k + "_bootstrap_se"))
+    return out
+
+
+def report(profile, runs, work, results, docdir, log=print):
+    """constants.json, the figures and report.md (+ docs/reproduction.md's generated
+    block when docdir is the repository's docs/)."""
+    figdir = os.path.join(docdir, "reproduction")
+    os.makedirs(figdir, exist_ok=True)
+    states = {r["name"]: store.load_json(os.path.join(results, r["name"], "state.json")) or {} for r in runs}
+    c = constants(os.path.join(work, "analysis", "shear", "fits.json"))
+    failed = []
+    if c:
+        store.save_json(os.path.join(figdir, "constants.json"), c)
+    else:
+        failed.append("shear-cell fit")
+    if subprocess.call(["/usr/bin/python3", os.path.join(HERE, "figures.py"), "--out", work, "--figdir", figdir]):
+        failed.append("figures")
+    sys.path.insert(0, HERE)
+    import report as report_module  # noqa: E402 - reproduction/report.py
+
+    timings = store.load_json(os.path.join(work, "timings.json"), {}) or {}
+    timings["git_commit"] = subprocess.run(["git", "-C", HERE, "describe", "--always", "--dirty"],
+                                           capture_output=True, text=True).stdout.strip() or "?"
+    block_fits = {}
+    for g in BLOCK_FIT_GROUPS:
+        b = store.load_json(os.path.join(results, "fits", g + ".json"))
+        if b:
+            block_fits[g] = b
+    report_module.write(work, runs, states, timings, docdir, quick=profile == "quick", profile=profile,
+                        block_fits=block_fits)
+    log("report: %s/report.md%s" % (work, (", FAILED: " + ", ".join(failed)) if failed else ""))
+    return 1 if failed else 0

@@ -1,0 +1,150 @@
+"""phi(I) and mu(I) fits from the stored per-frame profiles, with block-bootstrap
+uncertainties and the measured correlation times (reproduction/README.md, "Uncertainties").
+
+Each run's recorded frames are resampled in blocks of at least ten integrated
+correlation times of the run's mean phi, I and mu (over the positions): a replicate
+draws, run by run, circular blocks at random starts until it has as many frames as the
+run, averages the fields over the drawn frames, derives phi, I and mu per position and
+refits. No error is given when a run holds fewer than two blocks. The spread of the replicates is
+the error; frames closer than the correlation time are never treated as independent.
+
+The time average: phi, the stress components (P, |tau| from the averaged symmetric
+stress), the local diameter and, for the layered cells, the velocity gradient
+components dvx_dz and dvz_dx (|gdot| = |dvx_dz + dvz_dx|, simple shear) are averaged
+over frames and the derived quantities computed from the averages, as dilatant-analyze
+does; the hopper's probes also strain in extension, which frame_profiles.csv does not
+hold, so there |gdot| is the frame average of each frame's |gdot|."""
+
+import math
+import os
+
+import numpy as np
+
+from . import steady, store
+
+FIELDS = ("phi", "d", "P", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy", "sigma_xz", "sigma_yz", "dvx_dz",
+          "dvz_dx", "gdot")
+
+
+def load_run(results, name):
+    """frame_profiles.csv.gz -> (frame times, fields[frame, position, field])."""
+    header, rows = store.read_frame_profiles(os.path.join(results, name, "frame_profiles.csv.gz"))
+    col = {h: k for k, h in enumerate(header)}
+    times = sorted({float(r[0]) for r in rows})
+    positions = sorted({int(r[col["position"]]) for r in rows})
+    t_index, p_index = {t: k for k, t in enumerate(times)}, {p: k for k, p in enumerate(positions)}
+    a = np.full((len(times), len(positions), len(FIELDS)), np.nan)
+    for r in rows:
+        k, p = t_index[float(r[0])], p_index[int(r[col["position"]])]
+        a[k, p] = [float(r[col[f]]) if r[col[f]] not in ("", "nan") else np.nan for f in FIELDS]
+    return np.array(times), a
+
+
+def derive(mean, density, layered):
+    """phi, I, mu per position from frame-averaged fields (mean[position, field])."""
+    f = {name: mean[:, k] for k, name in enumerate(FIELDS)}
+    s = np.stack([f["sigma_xx"], f["sigma_yy"], f["sigma_zz"]])
+    P = s.sum(axis=0) / 3
+    dev = s - P
+    tau = np.sqrt(0.5 * (dev ** 2).sum(axis=0) + f["sigma_xy"] ** 2 + f["sigma_xz"] ** 2 + f["sigma_yz"] ** 2)
+    gdot = np.abs(f["dvx_dz"] + f["dvz_dx"]) if layered else f["gdot"]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        I = gdot * f["d"] / np.sqrt(P / density)
+        mu = tau / P
+    return f["phi"], I, mu
+
+
+def fit_phi(I, phi):
+    """phi = phi_c - A I, least squares."""
+    ok = np.isfinite(I) & np.isfinite(phi)
+    if ok.sum() < 3:
+        return None
+    slope, intercept = np.polyfit(I[ok], phi[ok], 1)
+    return dict(phi_c=float(intercept), A=float(-slope))
+
+
+def fit_mu(I, mu):
+    """mu = mu_s + (mu_2 - mu_s) / (1 + I_0 / I): linear in (mu_s, mu_2) at fixed I_0,
+    I_0 by a log grid refined twice around the best value."""
+    ok = np.isfinite(I) & np.isfinite(mu) & (I > 0)
+    if ok.sum() < 4:
+        return None
+    I, mu = I[ok], mu[ok]
+    best = None
+    grid = np.logspace(-4, 1, 101)
+    for _ in range(3):
+        for I0 in grid:
+            w = 1 / (1 + I0 / I)
+            X = np.stack([1 - w, w], axis=1)
+            coef, *_ = np.linalg.lstsq(X, mu, rcond=None)
+            sse = float(((X @ coef - mu) ** 2).sum())
+            if best is None or sse < best[0]:
+                best = (sse, I0, coef)
+        step = grid[1] / grid[0]
+        grid = np.logspace(math.log10(best[1] / step), math.log10(best[1] * step), 41)
+    return dict(mu_s=float(best[2][0]), mu_2=float(best[2][1]), I_0=float(best[1]))
+
+
+def pooled_fit(means, density, layered):
+    I, phi, mu = [], [], []
+    for m in means:
+        p, i, u = derive(m, density, layered)
+        phi.append(p), I.append(i), mu.append(u)
+    I, phi, mu = np.concatenate(I), np.concatenate(phi), np.concatenate(mu)
+    out = {}
+    for part in (fit_phi(I, phi), fit_mu(I, mu)):
+        out.update(part or {})
+    return out
+
+
+def block_fits(names, results, density, layered, replicates=500, seed=1):
+    """The fits of the pooled runs and their block-bootstrap errors; per run the
+    correlation times (in s) and the block length."""
+    rng = np.random.default_rng(seed)
+    data, info = [], {}
+    for n in names:
+        t, a = load_run(results, n)
+        dt = float(np.median(np.diff(t))) if len(t) > 1 else float("nan")
+        phi_t, I_t, mu_t = derive_per_frame(a, density, layered)
+        taus = {"phi": steady.autocorr_time(phi_t, dt), "mu": steady.autocorr_time(mu_t, dt),
+                "I": steady.autocorr_time(I_t, dt)}
+        finite = [v for v in taus.values() if math.isfinite(v)]
+        block = steady.block_length(max(finite), dt) if finite else len(t)
+        nb = max(1, len(t) // block)
+        info[n] = dict(frames=len(t), frame_interval=dt, autocorr_time=taus, block_frames=block, blocks=nb,
+                       enough_blocks=nb >= 8)
+        data.append((a, block, nb))
+    point = pooled_fit([np.nanmean(a, axis=0) for a, _, _ in data], density, layered)
+    reps = []
+    for _ in range(replicates):
+        means = []
+        for a, block, _ in data:
+            # Circular blocks: ceil(n / block) random starts, each block wrapping round
+            # the end, cut to n frames, so every frame is equally likely to be drawn.
+            n = len(a)
+            starts = rng.integers(0, n, size=-(-n // block))
+            frames = ((starts[:, None] + np.arange(block)[None, :]) % n).ravel()[:n]
+            means.append(np.nanmean(a[frames], axis=0))
+        reps.append(pooled_fit(means, density, layered))
+    # With fewer than two blocks in a run the replicates cannot see its slow fluctuations.
+    determinable = all(nb >= 2 for _, _, nb in data)
+    fits = {}
+    for k, v in point.items():
+        vals = np.array([r[k] for r in reps if k in r and np.isfinite(r[k])])
+        ok = determinable and len(vals) > 1
+        fits[k] = dict(value=v, block_bootstrap_se=float(vals.std(ddof=1)) if ok else None,
+                       ci95=[float(np.quantile(vals, 0.025)), float(np.quantile(vals, 0.975))] if ok else None)
+    return dict(runs=info, fits=fits, replicates=replicates, seed=seed,
+                note="circular blocks of >= 10 integrated correlation times of each run's mean phi, I and mu; "
+                     "enough_blocks false: fewer than 8 blocks, the error is a rough guide only; "
+                     "no error (null) when a run has fewer than 2 blocks")
+
+
+def derive_per_frame(a, density, layered):
+    """Per frame the mean over positions of phi, I and mu (the series whose correlation
+    times set the blocks)."""
+    phi, I, mu = [], [], []
+    for frame in a:
+        p, i, u = derive(frame, density, layered)
+        phi.append(np.nanmean(p)), I.append(np.nanmean(i)), mu.append(np.nanmean(u))
+    return np.array(phi), np.array(I), np.array(mu)
