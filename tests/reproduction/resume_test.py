@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""A run stopped at a wall-clock deadline continues from its stored checkpoint on a
+fresh work directory (a fresh clone with the same build) and ends with the same stored
+results, byte for byte, as the same run uninterrupted (ctest reproduction_resume).
+
+  resume_test.py BUILD_DIR SCRATCH"""
+
+import gzip
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+build, scratch = sys.argv[1:3]
+RUN = "shear_P300_I0.020"  # a quick-profile shear cell: 1850 particles, 0.04-0.05 s
+shutil.rmtree(scratch, ignore_errors=True)
+
+
+def simulate(name, *extra):
+    cmd = ["/usr/bin/python3", os.path.join(REPO, "reproduction", "campaign.py"), "simulate", "--profile", "quick",
+           "--bindir", build, "--run", RUN, "--work", os.path.join(scratch, name, "work"),
+           "--results", os.path.join(scratch, name, "results")] + list(extra)
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    print(p.stdout + p.stderr)
+    return p.returncode
+
+
+def stored(name, file):
+    path = os.path.join(scratch, name, "results", RUN, file)
+    with (gzip.open(path) if file.endswith(".gz") else open(path, "rb")) as f:
+        return f.read()
+
+
+failures = []
+if simulate("a") != 0:
+    failures.append("the uninterrupted run failed")
+# Deadline one second from now: the run stops at its first frame (10 ms) with a checkpoint.
+rc = simulate("b", "--deadline", str(time.time() + 1))
+res_b = os.path.join(scratch, "b", "results", RUN)
+if rc != 75:
+    failures.append("the stopped run exited with %d, not 75 (unfinished)" % rc)
+if not os.path.exists(os.path.join(res_b, "checkpoint.tar.xz")) or os.path.exists(os.path.join(res_b, "done.json")):
+    failures.append("the stopped run has no stored checkpoint, or claims to be done")
+shutil.rmtree(os.path.join(scratch, "b", "work"))  # a fresh clone: only the stored results
+if simulate("b") != 0:
+    failures.append("the continued run failed")
+if os.path.exists(os.path.join(res_b, "checkpoint.tar.xz")):
+    failures.append("the finished run still stores a checkpoint")
+for f in ("series.csv.gz", "frame_profiles.csv.gz", "config.toml", "done.json"):
+    try:
+        if stored("a", f) != stored("b", f):
+            failures.append("%s differs between the uninterrupted and the continued run" % f)
+    except OSError as e:
+        failures.append(str(e))
+if failures:
+    print("FAILED: " + "; ".join(failures))
+    sys.exit(1)
+print("stopped at the deadline, continued from the stored checkpoint on a fresh work directory: same results")

@@ -1,0 +1,119 @@
+#!/usr/bin/python3
+"""Unit tests of the campaign's Python parts (ctest reproduction_workflow_unit): the
+steady-state test, the block bootstrap, the phi(I) and mu(I) fits of the stored
+profiles, the stored checkpoint. Seconds; numpy only."""
+
+import math
+import os
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                                "reproduction"))
+from workflow import profile_fits, runs, steady, store  # noqa: E402
+
+
+def ar1(n, rho, seed):
+    rng = np.random.default_rng(seed)
+    e = rng.normal(size=n)
+    x = np.empty(n)
+    x[0] = e[0] / math.sqrt(1 - rho * rho)
+    for k in range(1, n):
+        x[k] = rho * x[k - 1] + e[k]
+    return x
+
+
+class BlockBootstrap(unittest.TestCase):
+    def test_error_of_a_correlated_mean(self):
+        # AR(1), rho = 0.9: integrated correlation time 0.5 + rho/(1-rho) = 9.5 samples,
+        # Var(mean) = var * 2 tau / n. Blocks of 10 tau (~95 samples, ~200 blocks)
+        # underestimate the variance by ~10 % (5 % in the error) and the estimate of one
+        # series scatters by ~7 % (seeds 1-11: 0.84-0.99 of the truth): 25 % allows both.
+        # The naive error, sqrt(2 tau) = 4.4 x smaller, fails it.
+        rho, n = 0.9, 20000
+        x = ar1(n, rho, 7)
+        tau = steady.autocorr_time(x, 1.0)
+        self.assertAlmostEqual(tau, 9.5, delta=2.5)
+        truth = math.sqrt(1 / (1 - rho * rho) * 2 * 9.5 / n)
+        se = steady.block_bootstrap_se(x, steady.block_length(tau, 1.0), replicates=400)
+        self.assertLess(abs(se / truth - 1), 0.25, (se, truth))
+        self.assertLess(x.std() / math.sqrt(n), 0.5 * truth)
+
+    def test_too_few_blocks_give_no_error(self):
+        self.assertEqual(steady.block_bootstrap_se(np.arange(20.0), 5), float("inf"))
+
+
+class Stationarity(unittest.TestCase):
+    def series(self, drift):
+        t = np.arange(0, 0.2, 1e-3)
+        rng = np.random.default_rng(3)
+        s = {"time": t}
+        for k in range(3):
+            s["phi_slab_%d" % k] = 0.6 + 0.002 * rng.normal(size=len(t)) + drift * t / 0.2 * (k == 1)
+            s["vx_slab_%d" % k] = 0.1 * (k + 1) + 0.001 * rng.normal(size=len(t))
+        return s
+
+    def test_profiles_pass_when_steady_and_fail_with_a_drifting_slab(self):
+        checks = runs.CELL_PROFILE_CHECKS
+        ok, det = steady.stationarity(self.series(0.0), checks, 0.1)
+        self.assertTrue(ok, steady.failing(det))
+        self.assertEqual(len(det), 6)  # every slab of both profiles tested
+        # One slab densifying by 0.02 over the window (4 x the tolerance, 10 x the noise).
+        ok, det = steady.stationarity(self.series(0.04), checks, 0.1)
+        self.assertFalse(ok)
+        self.assertEqual(steady.failing(det), ["phi_slab_1"])
+
+    def test_velocity_tolerance_scales_with_the_fastest_slab(self):
+        det = steady.stationarity(self.series(0.0), runs.CELL_PROFILE_CHECKS, 0.1)[1]
+        self.assertAlmostEqual(det["vx_slab_0"]["limit"], 0.05 * 0.3, delta=1e-3)
+
+
+class Fits(unittest.TestCase):
+    def test_fits_recover_the_constants(self):
+        I = np.logspace(-3, 0, 40)
+        phi = 0.59 - 0.13 * I
+        mu = 0.38 + (0.64 - 0.38) / (1 + 0.3 / I)
+        self.assertAlmostEqual(profile_fits.fit_phi(I, phi)["A"], 0.13, places=9)
+        f = profile_fits.fit_mu(I, mu)
+        # I_0 from a log grid refined twice: relative steps of ~1e-4.
+        self.assertAlmostEqual(f["I_0"], 0.3, delta=3e-4)
+        self.assertAlmostEqual(f["mu_s"], 0.38, delta=1e-4)
+
+    def test_derived_fields_of_simple_shear(self):
+        m = np.zeros((1, len(profile_fits.FIELDS)))
+        f = {k: i for i, k in enumerate(profile_fits.FIELDS)}
+        m[0, f["phi"]], m[0, f["d"]] = 0.6, 1e-3
+        m[0, [f["sigma_xx"], f["sigma_yy"], f["sigma_zz"]]] = 100.0
+        m[0, f["sigma_xz"]], m[0, f["dvx_dz"]] = 40.0, 10.0
+        phi, I, mu = profile_fits.derive(m, 2500.0, layered=True)
+        self.assertAlmostEqual(mu[0], 0.4)
+        self.assertAlmostEqual(I[0], 10.0 * 1e-3 / math.sqrt(100.0 / 2500.0))
+
+
+class StoredCheckpoint(unittest.TestCase):
+    def test_round_trip(self):
+        with tempfile.TemporaryDirectory() as d:
+            work, res, fresh = (os.path.join(d, x) for x in ("work", "res", "fresh"))
+            for p in (work, res):
+                os.makedirs(p)
+            files = {"checkpoint.latest": b"2000\n", "checkpoint-2000.engine": os.urandom(5000),
+                     "checkpoint-2000.state": b"x = 1\n", "series.csv": b"time,step\n0,0\n", "config.toml": b"a=1\n"}
+            for n, b in files.items():
+                with open(os.path.join(work, n), "wb") as f:
+                    f.write(b)
+            with open(os.path.join(work, "frames.h5"), "wb") as f:
+                f.write(b"never stored")
+            self.assertEqual(store.save_checkpoint(work, res), 2000)
+            self.assertTrue(store.restore_checkpoint(fresh, res))
+            self.assertEqual(sorted(os.listdir(fresh)), sorted(files))
+            for n, b in files.items():
+                with open(os.path.join(fresh, n), "rb") as f:
+                    self.assertEqual(f.read(), b)
+            self.assertFalse(store.restore_checkpoint(fresh, res))  # a checkpoint is there already
+
+
+if __name__ == "__main__":
+    unittest.main()
