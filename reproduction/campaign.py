@@ -6,6 +6,7 @@ them, reproduction/run.sh calls Snakemake (reproduction/README.md).
   campaign.py simulate  --profile P --run NAME ...          one run (resumable, --deadline)
   campaign.py analyze   --profile P --group G ...           dilatant-analyze over a group's frames
   campaign.py block-fits --profile P --group G ...          fits + block bootstrap from stored profiles
+  campaign.py status    --profile P --bindir B             each run's state (what has run, what is left)
   campaign.py report    --profile P ...                     constants, figures, report.md
 """
 
@@ -51,9 +52,15 @@ def cmd_simulate(a):
     run = runlist.by_name(resolved_runs(a.profile, a.bindir)).get(a.run)
     if run is None:
         sys.exit("campaign.py simulate: no run %r in profile %s (see campaign.py list)" % (a.run, a.profile))
+    deadline = a.deadline
+    limit = a.max_wall_seconds
+    if limit is None and a.job_minutes and os.environ.get("SLURM_JOB_ID"):
+        limit = 60 * a.job_minutes  # inside a Slurm job: its time limit (the rule's runtime)
+    if limit:
+        deadline = min(deadline or float("inf"), time.time() + limit)
     try:
         return simulate.simulate(run, os.path.join(a.work, "runs", a.run), os.path.join(a.results, a.run),
-                                 a.bindir, a.threads_per_run, a.deadline, a.margin, log)
+                                 a.bindir, a.threads_per_run, deadline, a.margin, log)
     except simulate.RunFailed as e:
         log("%s FAILED: %s" % (a.run, e))
         return 1
@@ -82,6 +89,25 @@ def cmd_block_fits(a):
     return 0
 
 
+def cmd_status(a):
+    """Each run's state from the stored results: what has run and what is left."""
+    print("| run | phase | simulated [s] | steady from [s] | stationary | recorded [s] | wall [h] |")
+    print("|---|---|---|---|---|---|---|")
+    for r in resolved_runs(a.profile, a.bindir):
+        st = store.load_json(os.path.join(a.results, r["name"], "state.json"))
+        if not st:
+            print("| %s | not started | | | | | |" % r["name"])
+            continue
+        wall = (st.get("wall_spinup", 0) + st.get("wall_record", 0)) / 3600
+        t = st.get("t_end", st.get("t_steady", st["t"]) + st.get("t_recorded", 0))
+        print("| %s | %s | %.2f | %s | %s | %.2f | %.2f |" % (
+            r["name"], "finished" if st["phase"] == "done" else st["phase"] +
+            (" (checkpoint stored)" if os.path.exists(os.path.join(a.results, r["name"], "checkpoint.tar.xz"))
+             else ""), t, "%.2f" % st["t_steady"] if "t_steady" in st else "-",
+            {True: "yes", False: "**no**"}.get(st.get("converged"), "-"), st.get("t_recorded", 0), wall))
+    return 0
+
+
 def cmd_report(a):
     return analysis.report(a.profile, resolved_runs(a.profile, a.bindir), a.work, a.results, a.docdir, log)
 
@@ -105,6 +131,10 @@ def parser():
     p.add_argument("--threads-per-run", type=int, default=1)
     p.add_argument("--deadline", type=float, default=None,
                    help="wall-clock time (epoch s) at which the run stops at its next frame, checkpoint stored")
+    p.add_argument("--max-wall-seconds", type=float, default=None,
+                   help="stop like at the deadline after this much wall time (a scheduler's time limit)")
+    p.add_argument("--job-minutes", type=float, default=None,
+                   help="the job's time limit (the rule's runtime); applied inside a Slurm job (SLURM_JOB_ID)")
     p.add_argument("--margin", type=float, default=0.0,
                    help="seconds before the deadline to ask for the stop (a frame interval may still run)")
     p.set_defaults(func=cmd_simulate)
@@ -119,6 +149,8 @@ def parser():
     p.add_argument("--bootstrap", type=int, default=500)
     p.add_argument("--out", required=True, help="JSON file")
     p.set_defaults(func=cmd_block_fits)
+    p = common(sub.add_parser("status", help="each run's state (a Markdown table)"))
+    p.set_defaults(func=cmd_status)
     p = common(sub.add_parser("report", help="constants, figures and report.md"))
     p.add_argument("--docdir", required=True, help="where constants.json, the figures and reproduction.md go")
     p.set_defaults(func=cmd_report)

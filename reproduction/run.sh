@@ -30,8 +30,8 @@ if [ "$no_build" = 0 ]; then
     dilatant-hopper dilatant-analyze >/dev/null
 fi
 if [ -n "$hours" ]; then
-  # Each run stops at its next frame once the deadline minus one frame interval's margin is reached.
-  cfg+=("deadline=$(python3 -c "import time; print(int(time.time() + 3600 * $hours))")" "margin=600")
+  # Each run stops at its next frame once the deadline minus a margin is reached (Snakefile: MARGIN).
+  cfg+=("deadline=$(python3 -c "import time; print(int(time.time() + 3600 * $hours))")")
 fi
 exec snakemake -s "$here/Snakefile" --cores "$cores" --keep-going --rerun-triggers mtime \
   --directory "$here" --config profile="$profile" build="$build" "${cfg[@]}" "$@"

@@ -35,8 +35,7 @@ def analyze_group(group, runs, bindir, work, results, bootstrap, threads, log=pr
     """dilatant-analyze over the recorded frames of the group's runs (in the work
     directory) into WORK/analysis/GROUP/."""
     names = group_runs(group, runs)
-    frames = [store.load_json(os.path.join(results, n, "done.json"))["frames_recorded"] for n in names]
-    nrec = min(frames)
+    nrec = min(frames_at_hand(os.path.join(work, "runs", n, "frames.h5"), os.path.join(results, n)) for n in names)
     window, boot = "-%d:" % nrec, bootstrap
     if group == "shear_first_half":
         window, boot = "-%d:-%d" % (2 * (nrec // 2), nrec // 2), min(bootstrap, 50)
@@ -65,6 +64,20 @@ def analyze_group(group, runs, bindir, work, results, bootstrap, threads, log=pr
     store.save_json(timings_path, timings)
     log("analysis %s: %d runs, %.1f s" % (group, len(names), wall))
     return wall
+
+
+def frames_at_hand(frames_h5, results):
+    """Recorded frames of a run that its frame file holds: all of them, unless the run
+    was continued on another machine (then only those written since; the stored
+    per-frame profiles hold every one, reproduction/README.md)."""
+    import h5py  # Debian's python3-h5py; only this step reads frame files
+
+    state = store.load_json(os.path.join(results, "state.json"))
+    recorded = store.load_json(os.path.join(results, "done.json"))["frames_recorded"]
+    with h5py.File(frames_h5, "r") as f:
+        times = [g.attrs["time"] for g in f["frames"].values()]
+    held = sum(1 for t in times if t > state["t_steady"] + 1e-9)
+    return min(recorded, held)
 
 
 def constants(fits_path):

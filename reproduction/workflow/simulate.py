@@ -72,6 +72,8 @@ class Run:
                         self.stopped = True
                         self.log("%s: deadline, stopping at the next frame" % self.run["name"])
                         p.send_signal(signal.SIGTERM)
+        # A scheduler's SIGTERM may reach the executable and this driver at once.
+        self.stopped = self.stopped or STOP_REQUESTED[0]
         # Stopped: 130/143 from the runner's own handler (checkpointed at a frame), -15
         # when the signal came before the runner installed it (no checkpoint yet).
         if rc != 0 and not (self.stopped and rc in (130, 143, -signal.SIGTERM)):
@@ -111,16 +113,18 @@ class Run:
         return st
 
     def save(self, st, finished=False):
-        """State, series and config into the results; the checkpoint while unfinished."""
-        store.save_json(self.stpath, st)
-        for name, dst in (("series.csv", "series.csv.gz"), ("config.toml", "config.toml")):
-            src = os.path.join(self.work, name)
-            if os.path.exists(src):
-                (store.gzip_copy if dst.endswith(".gz") else shutil.copyfile)(src, os.path.join(self.results, dst))
+        """The checkpoint (while unfinished), series and config, then the state into the
+        results: killed in between, the state is at most one step behind the checkpoint,
+        and a continuation only runs fewer steps in its next chunk."""
         if finished:
             store.drop_checkpoint(self.results)
         elif os.path.exists(os.path.join(self.work, "checkpoint.latest")):
             store.save_checkpoint(self.work, self.results)
+        for name, dst in (("series.csv", "series.csv.gz"), ("config.toml", "config.toml")):
+            src = os.path.join(self.work, name)
+            if os.path.exists(src):
+                (store.gzip_copy if dst.endswith(".gz") else shutil.copyfile)(src, os.path.join(self.results, dst))
+        store.save_json(self.stpath, st)
 
     # --- phases --------------------------------------------------------------------
     def spinup(self, st):

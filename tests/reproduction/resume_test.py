@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """A run stopped at a wall-clock deadline continues from its stored checkpoint on a
 fresh work directory (a fresh clone with the same build) and ends with the same stored
-results, byte for byte, as the same run uninterrupted (ctest reproduction_resume).
+results, byte for byte, as the same run uninterrupted; inside a Slurm job a run stops
+at the job's time limit (ctest reproduction_resume).
 
   resume_test.py BUILD_DIR SCRATCH"""
 
@@ -18,11 +19,11 @@ RUN = "shear_P300_I0.020"  # a quick-profile shear cell: 1850 particles, 0.04-0.
 shutil.rmtree(scratch, ignore_errors=True)
 
 
-def simulate(name, *extra):
+def simulate(name, *extra, env=None):
     cmd = ["/usr/bin/python3", os.path.join(REPO, "reproduction", "campaign.py"), "simulate", "--profile", "quick",
            "--bindir", build, "--run", RUN, "--work", os.path.join(scratch, name, "work"),
            "--results", os.path.join(scratch, name, "results")] + list(extra)
-    p = subprocess.run(cmd, capture_output=True, text=True)
+    p = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, **(env or {})))
     print(p.stdout + p.stderr)
     return p.returncode
 
@@ -54,6 +55,10 @@ for f in ("series.csv.gz", "frame_profiles.csv.gz", "config.toml", "done.json"):
             failures.append("%s differs between the uninterrupted and the continued run" % f)
     except OSError as e:
         failures.append(str(e))
+# Inside a Slurm job the rule's runtime is the limit (--job-minutes; 0.6 s here).
+rc = simulate("c", "--job-minutes", "0.01", env={"SLURM_JOB_ID": "1"})
+if rc != 75 or not os.path.exists(os.path.join(scratch, "c", "results", RUN, "checkpoint.tar.xz")):
+    failures.append("inside a Slurm job the run did not stop at its time limit with a checkpoint (exit %d)" % rc)
 if failures:
     print("FAILED: " + "; ".join(failures))
     sys.exit(1)

@@ -2,9 +2,12 @@
 #   snakemake -s reproduction/Snakefile --profile reproduction/profiles/slurm \
 #             --config profile=study build=$PWD/build-repro
 # Every simulation is one Slurm job with the rule's threads as CPUs and its `runtime`
-# (minutes, from the run's worst case) as the time limit; Slurm's SIGTERM at the limit
-# stops the run at its next frame with a checkpoint, and the next submission continues it.
-# Set your partition/account here or with --default-resources on the command line.
+# (minutes, from the run's worst case) as the time limit. Inside a Slurm job each run
+# stops itself 10 min before that limit (campaign.py simulate --job-minutes: a study
+# frame interval may still run, and Slurm's SIGKILL follows its SIGTERM after KillWait,
+# ~30 s), with its checkpoint stored; the next submission continues it.
+# Add your partition and account here (slurm_partition=NAME, slurm_account=NAME) or
+# with --default-resources on the command line.
 slurm: true
 jobs: 64
 keep-going: true
@@ -12,7 +15,5 @@ rerun-triggers: mtime
 latency-wait: 60
 printshellcmds: true
 default-resources:
-  - slurm_partition=""
-  - slurm_account=""
   - runtime=60
   - mem_mb=1000
