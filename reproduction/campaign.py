@@ -19,7 +19,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
-from workflow import analysis, profile_fits, runs as runlist, simulate, store  # noqa: E402
+from pipeline import analysis, profile_fits, runs as runlist, simulate, store  # noqa: E402
 
 T0 = time.time()
 

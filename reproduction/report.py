@@ -194,7 +194,7 @@ def budget(runs, states):
 
 def block_fits_tables(block_fits):
     """The fits from the stored per-frame profiles with their block-bootstrap errors, and
-    each run's correlation times and blocks (workflow/profile_fits.py)."""
+    each run's correlation times and blocks (pipeline/profile_fits.py)."""
     if not block_fits:
         return [], []
     keys = ("phi_c", "A", "mu_s", "I_0", "mu_2")
@@ -245,7 +245,7 @@ def write(out, runs, states, timings, doc_dir, quick=False, profile=None, block_
     bf, bruns = block_fits_tables(block_fits)
     section("Fits with block-bootstrap errors (stored per-frame profiles)", bf,
             "The same phi(I) and mu(I) fits from each run's stored per-frame profiles, the errors from "
-            "resampling blocks of frames at least ten correlation times long (workflow/profile_fits.py): "
+            "resampling blocks of frames at least ten correlation times long (pipeline/profile_fits.py): "
             "frames closer than their correlation time are not independent, unlike in the point bootstrap above.")
     section("Correlation times of the recorded frames", bruns,
             "Integrated autocorrelation times of each run's mean phi, I and mu over its probe positions, "

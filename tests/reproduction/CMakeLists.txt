@@ -20,18 +20,20 @@ set_tests_properties(reproduction_dry_run_quick reproduction_dry_run_short repro
                      reproduction_dry_run_study_slurm PROPERTIES TIMEOUT 120 LABELS "reproduction")
 
 # A run stopped at its deadline continues from its stored checkpoint on a fresh work
-# directory with the uninterrupted run's results, byte for byte (~40 s).
+# directory with the uninterrupted run's results, byte for byte; a run in a Slurm job stops
+# at its limit. Three quick cells, about 60 s of CPU (40 s on a quiet machine).
 add_test(NAME reproduction_resume
          COMMAND ${repro_python} ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.py ${CMAKE_BINARY_DIR} ${repro_dir}/resume)
-set_tests_properties(reproduction_resume PROPERTIES TIMEOUT 300 LABELS "reproduction")
+set_tests_properties(reproduction_resume PROPERTIES TIMEOUT 600 LABELS "slow;reproduction")
 
 # The quick profile for real through Snakemake (reproduction/run.sh --quick), from scratch:
 # every geometry, the analysis, the block fits, the figures and the report; then the
-# stored results are checked. About 3-4 minutes on 2 loaded cores.
+# stored results are checked. About 110 s of CPU: 3-4 minutes on 2 cores under a load
+# of 4, 9 minutes under a load of 12.
 add_test(NAME reproduction_quick
          COMMAND bash -c "rm -rf '${repro_dir}/quick' && mkdir -p '${repro_dir}/quick' && \
 bash '${PROJECT_SOURCE_DIR}/reproduction/run.sh' --quick --no-build --build-dir '${CMAKE_BINARY_DIR}' \
 --work '${repro_dir}/quick/work' --results '${repro_dir}/quick/results' --docdir '${repro_dir}/quick/docs' \
 -- --directory '${repro_dir}/quick' --quiet && \
 ${repro_python} '${CMAKE_CURRENT_SOURCE_DIR}/quick_check.py' '${repro_dir}/quick/work' '${repro_dir}/quick/results'")
-set_tests_properties(reproduction_quick PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "slow;reproduction")
+set_tests_properties(reproduction_quick PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS "slow;reproduction")

@@ -19,13 +19,21 @@ RUN = "shear_P300_I0.020"  # a quick-profile shear cell: 1850 particles, 0.04-0.
 shutil.rmtree(scratch, ignore_errors=True)
 
 
-def simulate(name, *extra, env=None):
+def start(name, *extra, env=None):
     cmd = ["/usr/bin/python3", os.path.join(REPO, "reproduction", "campaign.py"), "simulate", "--profile", "quick",
            "--bindir", build, "--run", RUN, "--work", os.path.join(scratch, name, "work"),
            "--results", os.path.join(scratch, name, "results")] + list(extra)
-    p = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, **(env or {})))
-    print(p.stdout + p.stderr)
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            env=dict(os.environ, **(env or {})))
+
+
+def finish(p):
+    print(p.communicate()[0])
     return p.returncode
+
+
+def simulate(name, *extra, env=None):
+    return finish(start(name, *extra, env=env))
 
 
 def stored(name, file):
@@ -35,8 +43,9 @@ def stored(name, file):
 
 
 failures = []
-if simulate("a") != 0:
-    failures.append("the uninterrupted run failed")
+uninterrupted = start("a")  # beside the rest (2 cores)
+# Inside a Slurm job the rule's runtime is the limit (--job-minutes; 0.6 s here).
+in_slurm = start("c", "--job-minutes", "0.01", env={"SLURM_JOB_ID": "1"})
 # Deadline one second from now: the run stops at its first frame (10 ms) with a checkpoint.
 rc = simulate("b", "--deadline", str(time.time() + 1))
 res_b = os.path.join(scratch, "b", "results", RUN)
@@ -47,6 +56,8 @@ if not os.path.exists(os.path.join(res_b, "checkpoint.tar.xz")) or os.path.exist
 shutil.rmtree(os.path.join(scratch, "b", "work"))  # a fresh clone: only the stored results
 if simulate("b") != 0:
     failures.append("the continued run failed")
+if finish(uninterrupted) != 0:
+    failures.append("the uninterrupted run failed")
 if os.path.exists(os.path.join(res_b, "checkpoint.tar.xz")):
     failures.append("the finished run still stores a checkpoint")
 for f in ("series.csv.gz", "frame_profiles.csv.gz", "config.toml", "done.json"):
@@ -55,8 +66,7 @@ for f in ("series.csv.gz", "frame_profiles.csv.gz", "config.toml", "done.json"):
             failures.append("%s differs between the uninterrupted and the continued run" % f)
     except OSError as e:
         failures.append(str(e))
-# Inside a Slurm job the rule's runtime is the limit (--job-minutes; 0.6 s here).
-rc = simulate("c", "--job-minutes", "0.01", env={"SLURM_JOB_ID": "1"})
+rc = finish(in_slurm)
 if rc != 75 or not os.path.exists(os.path.join(scratch, "c", "results", RUN, "checkpoint.tar.xz")):
     failures.append("inside a Slurm job the run did not stop at its time limit with a checkpoint (exit %d)" % rc)
 if failures:

@@ -13,7 +13,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                                 "reproduction"))
-from workflow import profile_fits, runs, steady, store  # noqa: E402
+from pipeline import profile_fits, runs, steady, store  # noqa: E402
 
 
 def ar1(n, rho, seed):
