@@ -6,7 +6,7 @@ import subprocess
 import sys
 import time
 
-from . import runs as runlist, store
+from . import profile_fits, runs as runlist, store
 
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -35,7 +35,11 @@ def analyze_group(group, runs, bindir, work, results, bootstrap, threads, log=pr
     """dilatant-analyze over the recorded frames of the group's runs (in the work
     directory) into WORK/analysis/GROUP/."""
     names = group_runs(group, runs)
-    nrec = min(frames_at_hand(os.path.join(work, "runs", n, "frames.h5"), os.path.join(results, n)) for n in names)
+    at_hand = [frames_at_hand(os.path.join(work, "runs", n, "frames.h5"), os.path.join(results, n)) for n in names]
+    recorded = [store.load_json(os.path.join(results, n, "done.json"))["frames_recorded"] for n in names]
+    if at_hand != recorded:
+        return stored_group(group, names, work, results, log)
+    nrec = min(at_hand)
     window, boot = "-%d:" % nrec, bootstrap
     if group == "shear_first_half":
         window, boot = "-%d:-%d" % (2 * (nrec // 2), nrec // 2), min(bootstrap, 50)
@@ -74,10 +78,33 @@ def frames_at_hand(frames_h5, results):
 
     state = store.load_json(os.path.join(results, "state.json"))
     recorded = store.load_json(os.path.join(results, "done.json"))["frames_recorded"]
+    if not os.path.exists(frames_h5):
+        return 0
     with h5py.File(frames_h5, "r") as f:
         times = [g.attrs["time"] for g in f["frames"].values()]
     held = sum(1 for t in times if t > state["t_steady"] + 1e-9)
     return min(recorded, held)
+
+
+def stored_group(group, names, work, results, log=print):
+    """The group's profiles.csv and fits.json from the stored per-frame profiles, when
+    some of its recorded frames are not at hand (runs continued on other machines)."""
+    import tomllib
+
+    with open(os.path.join(results, names[0], "config.toml"), "rb") as f:
+        density = tomllib.load(f)["material"]["density"]
+    ref = None
+    if not group.startswith("shear"):
+        ref = (store.load_json(os.path.join(work, "analysis", "shear", "fits.json")) or {}).get("mu_I", {}).get("mu_s")
+    part = {"shear_first_half": "first", "shear_second_half": "second"}.get(group)
+    columns, rows, fits = profile_fits.stored_analysis(names, results, density, group != "hopper", ref, part)
+    out = os.path.join(work, "analysis", group)
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "profiles.csv"), "w") as f:
+        f.write(",".join(columns) + "\n" + "".join(",".join(r) + "\n" for r in rows))
+    store.save_json(os.path.join(out, "fits.json"), fits)
+    log("analysis %s: from the stored per-frame profiles (frames not all at hand)" % group)
+    return 0.0
 
 
 def constants(fits_path):

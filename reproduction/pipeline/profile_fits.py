@@ -148,3 +148,65 @@ def derive_per_frame(a, density, layered):
         p, i, u = derive(frame, density, layered)
         phi.append(np.nanmean(p)), I.append(np.nanmean(i)), mu.append(np.nanmean(u))
     return np.array(phi), np.array(I), np.array(mu)
+
+
+def _frames_of(a, part):
+    """All frames, or the first or second half (the convergence of the average)."""
+    half = len(a) // 2
+    return a if part is None else a[len(a) - 2 * half:len(a) - half] if part == "first" else a[len(a) - half:]
+
+
+def stored_analysis(names, results, density, layered, reference_mu_s=None, part=None):
+    """profiles.csv rows and a fits.json like dilatant-analyze's, from the stored per-frame
+    profiles: for groups whose frames are not all at hand (runs continued on other
+    machines). Per position, the errors are the scatter of block means (blocks as in
+    block_fits) over the square root of their number."""
+    columns = ["series", "source", "position", "x", "y", "z", "frames"]
+    quantities = ["phi", "P", "sigma_zz", "sigma_xz", "gdot", "mu", "I"]
+    for q in quantities:
+        columns += [q, q + "_se"]
+    columns.append("below_mu_s")
+    rows, means = [], []
+    for n in names:
+        header, raw = store.read_frame_profiles(os.path.join(results, n, "frame_profiles.csv.gz"))
+        col = {h: k for k, h in enumerate(header)}
+        xyz = {}
+        for r in raw:
+            xyz[int(r[col["position"]])] = (r[col["x"]], r[col["y"]], r[col["z"]])
+        t, a = load_run(results, n)
+        a = _frames_of(a, part)
+        dt = float(np.median(np.diff(t))) if len(t) > 1 else float("nan")
+        tau = max([v for v in (steady.autocorr_time(x, dt) for x in derive_per_frame(a, density, layered))
+                   if math.isfinite(v)] or [float("nan")])
+        block = steady.block_length(tau, dt) or len(a)
+        nb = max(1, len(a) // block)
+        blocks = [np.nanmean(a[len(a) - (b + 1) * block:len(a) - b * block], axis=0) for b in range(nb)]
+        mean = np.nanmean(a, axis=0)
+        means.append(mean)
+        values = _quantities(mean, density, layered)
+        spread = [_quantities(m, density, layered) for m in blocks]
+        for p in range(mean.shape[0]):
+            r = [n, "stored", str(p)] + list(xyz.get(p, ("", "", ""))) + [str(len(a))]
+            for q in quantities:
+                se = float(np.std([s[q][p] for s in spread], ddof=1) / math.sqrt(nb)) if nb > 1 else float("nan")
+                r += ["%.17g" % values[q][p], "%.17g" % se]
+            mu_s = reference_mu_s
+            r.append("1" if mu_s is not None and values["mu"][p] < mu_s else "0")
+            rows.append(r)
+    fit = pooled_fit(means, density, layered)
+    fits = {"source": "stored per-frame profiles (reproduction/pipeline/profile_fits.py)",
+            "phi_I": {"model": "phi = phi_c - A*I", "ok": "phi_c" in fit, "points": len(rows)},
+            "mu_I": {"model": "mu = mu_s + (mu_2 - mu_s)/(I_0/I + 1)", "ok": "mu_s" in fit, "points": len(rows)}}
+    for k in ("phi_c", "A"):
+        fits["phi_I"][k] = fit.get(k)
+    for k in ("mu_s", "mu_2", "I_0"):
+        fits["mu_I"][k] = fit.get(k)
+    return columns, rows, fits
+
+
+def _quantities(mean, density, layered):
+    f = {name: mean[:, k] for k, name in enumerate(FIELDS)}
+    phi, I, mu = derive(mean, density, layered)
+    s = np.stack([f["sigma_xx"], f["sigma_yy"], f["sigma_zz"]])
+    gdot = np.abs(f["dvx_dz"] + f["dvz_dx"]) if layered else f["gdot"]
+    return dict(phi=phi, P=s.sum(axis=0) / 3, sigma_zz=f["sigma_zz"], sigma_xz=f["sigma_xz"], gdot=gdot, mu=mu, I=I)

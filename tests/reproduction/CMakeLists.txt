@@ -28,12 +28,19 @@ set_tests_properties(reproduction_resume PROPERTIES TIMEOUT 600 LABELS "slow;rep
 
 # The quick profile for real through Snakemake (reproduction/run.sh --quick), from scratch:
 # every geometry, the analysis, the block fits, the figures and the report; then the
-# stored results are checked. About 110 s of CPU: 3-4 minutes on 2 cores under a load
+# stored results are checked; then a fresh clone's invocation on a copy of the stored
+# results (no frames) makes the analysis and the report from the stored profiles. About 110 s of CPU: 3-4 minutes on 2 cores under a load
 # of 4, 9 minutes under a load of 12.
 add_test(NAME reproduction_quick
          COMMAND bash -c "rm -rf '${repro_dir}/quick' && mkdir -p '${repro_dir}/quick' && \
 bash '${PROJECT_SOURCE_DIR}/reproduction/run.sh' --quick --no-build --build-dir '${CMAKE_BINARY_DIR}' \
 --work '${repro_dir}/quick/work' --results '${repro_dir}/quick/results' --docdir '${repro_dir}/quick/docs' \
 -- --directory '${repro_dir}/quick' --quiet && \
-${repro_python} '${CMAKE_CURRENT_SOURCE_DIR}/quick_check.py' '${repro_dir}/quick/work' '${repro_dir}/quick/results'")
+${repro_python} '${CMAKE_CURRENT_SOURCE_DIR}/quick_check.py' '${repro_dir}/quick/work' '${repro_dir}/quick/results' && \
+mkdir -p '${repro_dir}/quick/fresh' && cp -r '${repro_dir}/quick/results' '${repro_dir}/quick/fresh/results' && \
+bash '${PROJECT_SOURCE_DIR}/reproduction/run.sh' --quick --no-build --build-dir '${CMAKE_BINARY_DIR}' \
+--work '${repro_dir}/quick/fresh/work' --results '${repro_dir}/quick/fresh/results' \
+--docdir '${repro_dir}/quick/fresh/docs' -- --directory '${repro_dir}/quick/fresh' --quiet && \
+${repro_python} '${CMAKE_CURRENT_SOURCE_DIR}/quick_check.py' --fresh '${repro_dir}/quick/fresh/work' \
+'${repro_dir}/quick/fresh/results'")
 set_tests_properties(reproduction_quick PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS "slow;reproduction")

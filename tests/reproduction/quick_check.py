@@ -4,15 +4,31 @@ its compact results stored and no checkpoint left, no frame file among the store
 results, and the fits from the stored per-frame profiles agree with dilatant-analyze's
 over the frames.
 
-  quick_check.py WORK RESULTS"""
+  quick_check.py WORK RESULTS
+  quick_check.py --fresh WORK RESULTS   after a second invocation on a copy of the stored
+                                        results and an empty work directory (a fresh
+                                        clone): no simulation rerun, the analysis from
+                                        the stored profiles, the report written"""
 
 import glob
 import json
 import os
 import sys
 
-work, results = sys.argv[1:3]
+fresh = sys.argv[1] == "--fresh"
+work, results = sys.argv[2:4] if fresh else sys.argv[1:3]
 failures = []
+if fresh:
+    with open(os.path.join(work, "analysis", "shear", "fits.json")) as f:
+        source = json.load(f).get("source", "")
+    if "stored" not in source:
+        failures.append("the fresh clone's shear analysis is not from the stored profiles")
+    if os.path.isdir(os.path.join(work, "runs")):
+        failures.append("the fresh clone ran simulations again")
+    if not os.path.exists(os.path.join(work, "report.md")):
+        failures.append("no report.md on the fresh clone")
+    print("FAILED: " + "; ".join(failures) if failures else "fresh clone: report from the stored results")
+    sys.exit(1 if failures else 0)
 runs = sorted(os.path.basename(os.path.dirname(p)) for p in glob.glob(os.path.join(results, "*", "state.json")))
 if len(runs) != 9:
     failures.append("%d runs stored, expected the quick profile's 9" % len(runs))
