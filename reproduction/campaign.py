@@ -118,7 +118,8 @@ def parser():
 
     def common(p):
         p.add_argument("--profile", required=True, choices=runlist.PROFILES)
-        p.add_argument("--bindir", required=True, help="build directory (BUILD/scenarios, BUILD/analysis) or a directory of the executables")
+        p.add_argument("--bindir", required=True,
+                       help="build directory (BUILD/scenarios, BUILD/analysis) or a directory of the executables")
         p.add_argument("--work", default=None, help="work directory (frames; default reproduction/out/PROFILE)")
         p.add_argument("--results", default=None, help="stored results (default reproduction/results/PROFILE)")
         return p
