@@ -109,7 +109,7 @@ def stationarity_table(runs, states):
         last = s["checks"][-1]["details"] if "t_steady" in s else {}
         if "t_steady" in s:
             for c in s["checks"]:
-                if abs(c["t"] - s["t_steady"]) < 1e-9:
+                if abs(c["t"] - s["t_steady"]) < 1e-9 and "details" in c:
                     last = c["details"]
         det = "; ".join("%s %.2g/%.2g" % (k, d["drift"], d["limit"]) for k, d in last.items())
         acf = "; ".join("%s %.1f" % (k, 1e3 * v) for k, v in (s.get("autocorr_time") or {}).items()

@@ -141,6 +141,8 @@ class Run:
             if st["t"] < t_next - 1e-9:
                 break  # stopped early at the deadline
             ok, det = steady.stationarity(self.series(), self.run["checks"], ph.window)
+            for c in st["checks"]:
+                c.pop("details", None)  # only the latest check keeps its drifts: state.json stays small
             st["checks"].append(dict(t=t_next, ok=ok, failing=steady.failing(det),
                                      # the bulk columns, and the slab columns that fail
                                      details={c: d for c, d in det.items() if "_slab_" not in c or not d["ok"]}))
