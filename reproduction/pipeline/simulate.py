@@ -62,13 +62,16 @@ class Run:
         with open(self.logfile, "a") as lf:
             lf.write("$ " + " ".join(cmd) + "\n")
             lf.flush()
-            p = subprocess.Popen(cmd, stdout=lf, stderr=subprocess.STDOUT)
+            # Its own session: a Ctrl-C reaches this driver only, which forwards one
+            # SIGTERM (a second one would end the executable at once, without a checkpoint).
+            p = subprocess.Popen(cmd, stdout=lf, stderr=subprocess.STDOUT, start_new_session=True)
             while True:
                 try:
                     rc = p.wait(timeout=0.5)
                     break
                 except subprocess.TimeoutExpired:
-                    if self.deadline.passed() and not self.stopped:
+                    # Not in the first 2 s: the executable installs its handler once started.
+                    if self.deadline.passed() and not self.stopped and time.time() - t > 2.0:
                         self.stopped = True
                         self.log("%s: deadline, stopping at the next frame" % self.run["name"])
                         p.send_signal(signal.SIGTERM)
@@ -129,7 +132,7 @@ class Run:
     # --- phases --------------------------------------------------------------------
     def spinup(self, st):
         ph = self.ph
-        while st["phase"] == "spinup" and not self.stopped:
+        while st["phase"] == "spinup" and not self.stopped and not self.deadline.passed():
             t_next = round(st["t"] + ph.chunk, 9)
             resume = os.path.exists(os.path.join(self.work, "checkpoint.latest"))
             args = ["--resume"] if resume else ["--overwrite"] + self.sets()
@@ -157,7 +160,7 @@ class Run:
     def record(self, st):
         ph = self.ph
         chunk = ph.record_chunk or ph.record
-        while st["phase"] == "record" and not self.stopped:
+        while st["phase"] == "record" and not self.stopped and not self.deadline.passed():
             t_end = round(st["t_steady"] + ph.record, 9)
             t_target = round(min(t_end, st["t_steady"] + st["t_recorded"] + chunk), 9)
             t_before = st["t_steady"] + st["t_recorded"]

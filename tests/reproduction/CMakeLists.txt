@@ -19,7 +19,7 @@ add_test(NAME reproduction_dry_run_study_slurm
 set_tests_properties(reproduction_dry_run_quick reproduction_dry_run_short reproduction_dry_run_study
                      reproduction_dry_run_study_slurm PROPERTIES TIMEOUT 120 LABELS "reproduction")
 
-# A run stopped at its deadline continues from its stored checkpoint on a fresh work
+# A run stopped by SIGTERM continues from its stored checkpoint on a fresh work
 # directory with the uninterrupted run's results, byte for byte; a run in a Slurm job stops
 # at its limit. Three quick cells, about 60 s of CPU (40 s on a quiet machine).
 add_test(NAME reproduction_resume

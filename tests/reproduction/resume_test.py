@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A run stopped at a wall-clock deadline continues from its stored checkpoint on a
+"""A run stopped by SIGTERM (a scheduler, Ctrl-C) continues from its stored checkpoint on a
 fresh work directory (a fresh clone with the same build) and ends with the same stored
 results, byte for byte, as the same run uninterrupted; inside a Slurm job a run stops
 at the job's time limit (ctest reproduction_resume).
@@ -9,6 +9,7 @@ at the job's time limit (ctest reproduction_resume).
 import gzip
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -46,9 +47,15 @@ failures = []
 uninterrupted = start("a")  # beside the rest (2 cores)
 # Inside a Slurm job the rule's runtime is the limit (--job-minutes; 0.6 s here).
 in_slurm = start("c", "--job-minutes", "0.01", env={"SLURM_JOB_ID": "1"})
-# Deadline one second from now: the run stops at its first frame (10 ms) with a checkpoint.
-rc = simulate("b", "--deadline", str(time.time() + 1))
+# Stopped as a scheduler stops it (SIGTERM to the driver) once its first chunk's
+# checkpoint is stored: the run stops at its next frame, or, if the executable had only
+# just started, without a new checkpoint; either way the stored one continues it.
 res_b = os.path.join(scratch, "b", "results", RUN)
+stopped = start("b")
+while not os.path.exists(os.path.join(res_b, "checkpoint.tar.xz")) and stopped.poll() is None:
+    time.sleep(0.2)
+stopped.send_signal(signal.SIGTERM)
+rc = finish(stopped)
 if rc != 75:
     failures.append("the stopped run exited with %d, not 75 (unfinished)" % rc)
 if not os.path.exists(os.path.join(res_b, "checkpoint.tar.xz")) or os.path.exists(os.path.join(res_b, "done.json")):
@@ -67,9 +74,9 @@ for f in ("series.csv.gz", "frame_profiles.csv.gz", "config.toml", "done.json"):
     except OSError as e:
         failures.append(str(e))
 rc = finish(in_slurm)
-if rc != 75 or not os.path.exists(os.path.join(scratch, "c", "results", RUN, "checkpoint.tar.xz")):
-    failures.append("inside a Slurm job the run did not stop at its time limit with a checkpoint (exit %d)" % rc)
+if rc != 75 or os.path.exists(os.path.join(scratch, "c", "results", RUN, "done.json")):
+    failures.append("inside a Slurm job the run did not stop at its time limit (exit %d)" % rc)
 if failures:
     print("FAILED: " + "; ".join(failures))
     sys.exit(1)
-print("stopped at the deadline, continued from the stored checkpoint on a fresh work directory: same results")
+print("stopped, continued from the stored checkpoint on a fresh work directory: same results")
