@@ -104,7 +104,10 @@ void resolve_config(Config& config, const Options& o, const Paths& paths) {
 // Refuses to touch an earlier run unless asked (--overwrite or --resume).
 void prepare_output_dir(const Options& o, const Paths& paths) {
   if (o.resume) {
-    if (!fs::exists(paths.frames())) throw ConfigError(paths.frames() + ": nothing to resume (no frame file)");
+    // Without its frame file a checkpoint still continues (into a new frames.h5): a run
+    // continued on another machine from its stored checkpoint (reproduction/README.md).
+    if (!fs::exists(paths.frames()) && !fs::exists(paths.latest()))
+      throw ConfigError(paths.frames() + ": nothing to resume (no frame file, no checkpoint)");
     return;
   }
   if (fs::exists(paths.frames()) && !o.overwrite)
@@ -232,6 +235,8 @@ int Run::execute() {
     io::WriterOptions wo;
     wo.mode = io::OpenMode::append;
     wo.keep_frames_up_to = step;
+    // Used only when the frame file is gone and a new one starts (an existing one keeps its own).
+    meta.domain = frame_domain(setup_.domain, setup_.gravity, params_.material.density, params_.mean_diameter);
     frames_ = std::make_unique<io::FrameWriter>(paths_.frames(), meta, wo);
     series_ = std::make_unique<SeriesFile>(paths_.series(), state.get_int("run.series_bytes"));
     scenario_.start(*sim_, config_);
@@ -245,8 +250,8 @@ int Run::execute() {
     if (options_.overwrite) remove_earlier_outputs(paths_);
     meta.domain = frame_domain(setup_.domain, setup_.gravity, params_.material.density, params_.mean_diameter);
     frames_ = std::make_unique<io::FrameWriter>(paths_.frames(), meta);
+    scenario_.start(*sim_, config_);  // before the columns: they may depend on the started state (slabs)
     series_ = std::make_unique<SeriesFile>(paths_.series(), scenario_.series_columns());
-    scenario_.start(*sim_, config_);
     write_series_row();
     write_frame();
   }

@@ -9,6 +9,7 @@ packages=(
   libbenchmark-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   liggghts
   python3-matplotlib python3-h5py python3-numpy
+  snakemake
 )
 
 missing=()
