@@ -195,8 +195,12 @@ def stored_analysis(names, results, density, layered, reference_mu_s=None, part=
             rows.append(r)
     fit = pooled_fit(means, density, layered)
     fits = {"source": "stored per-frame profiles (reproduction/pipeline/profile_fits.py)",
-            "phi_I": {"model": "phi = phi_c - A*I", "ok": "phi_c" in fit, "points": len(rows)},
-            "mu_I": {"model": "mu = mu_s + (mu_2 - mu_s)/(I_0/I + 1)", "ok": "mu_s" in fit, "points": len(rows)}}
+            # The status field of dilatant-analyze's fits.json, which figures.py reads; the
+            # block-bootstrap errors of these fits are in block_fits' output.
+            "phi_I": {"model": "phi = phi_c - A*I", "status": "ok" if "phi_c" in fit else "failed",
+                      "points": len(rows)},
+            "mu_I": {"model": "mu = mu_s + (mu_2 - mu_s)/(I_0/I + 1)", "status": "ok" if "mu_s" in fit else "failed",
+                     "points": len(rows)}}
     for k in ("phi_c", "A"):
         fits["phi_I"][k] = fit.get(k)
     for k in ("mu_s", "mu_2", "I_0"):
