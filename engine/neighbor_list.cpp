@@ -217,11 +217,37 @@ void NeighborList::save(BinaryWriter& w) const {
   w.value(skin_), w.value(builds_);
 }
 
-void NeighborList::load(BinaryReader& r) {
+namespace {
+// Offsets of `rows` rows into `slots` slots: rows + 1 of them, from 0 to slots, never decreasing.
+bool offsets_consistent(const std::vector<int64_t>& start, std::size_t rows, std::size_t slots) {
+  if (start.size() != rows + 1 || start.front() != 0 || static_cast<uint64_t>(start.back()) != slots) return false;
+  for (std::size_t n = 0; n < rows; ++n)
+    if (start[n] > start[n + 1]) return false;
+  return true;
+}
+template <class V> bool indices_below(const V& v, std::size_t bound) {
+  for (auto x : v)
+    if (x < 0 || static_cast<std::size_t>(x) >= bound) return false;
+  return true;
+}
+}  // namespace
+
+void NeighborList::load(BinaryReader& r, std::size_t particles) {
   r.array(i_), r.array(j_), r.array(row_start_);
   r.array(column_start_), r.array(column_slots_), r.array(column_of_slot_);
   r.array(x0_), r.array(y0_), r.array(z0_);
   r.value(skin_), r.value(builds_);
+  const std::size_t slots = i_.size();
+  bool consistent = j_.size() == slots && column_slots_.size() == slots && column_of_slot_.size() == slots &&
+                    x0_.size() == particles && y0_.size() == particles && z0_.size() == particles &&
+                    offsets_consistent(row_start_, particles, slots) &&
+                    offsets_consistent(column_start_, particles, slots) && indices_below(i_, particles) &&
+                    indices_below(j_, particles) && indices_below(column_slots_, slots) &&
+                    indices_below(column_of_slot_, slots) && std::isfinite(skin_) && skin_ >= 0;
+  for (std::size_t n = 0; consistent && n < particles; ++n)
+    for (int64_t k = row_start_[n]; consistent && k < row_start_[n + 1]; ++k)
+      consistent = static_cast<std::size_t>(i_[static_cast<std::size_t>(k)]) == n;
+  if (!consistent) throw SimulationError(r.source() + ": corrupt checkpoint (the neighbour list is inconsistent)");
   // Not stored: unknown until measured, so the first check of each block measures.
   block_bound_.assign((x0_.size() + check_block - 1) / check_block, std::numeric_limits<double>::infinity());
 }

@@ -293,11 +293,26 @@ void PairContacts::save(BinaryWriter& w) const {
   w.array(force_x_), w.array(force_y_), w.array(force_z_), w.array(j_side_);
 }
 
-void PairContacts::load(BinaryReader& r) {
+void PairContacts::load(BinaryReader& r, std::size_t slots, const ForceSettings& s) {
   for (auto& c : constants_) r.array(c);
   r.array(friction_), r.array(shear_x_), r.array(shear_y_), r.array(shear_z_), r.array(flag_);
   r.array(shear_jx_), r.array(shear_jy_), r.array(shear_jz_);
   r.array(force_x_), r.array(force_y_), r.array(force_z_), r.array(j_side_);
+  // The sizes size_state gives these arrays for this run's settings.
+  const int constant_count =
+      with_contact_law(s.model, [](auto law) { return static_cast<int>(decltype(law)::constant_count); });
+  const std::size_t j_slots = s.two_sided_periodic_pairs ? slots : 0;
+  bool consistent = friction_.size() == (material_count_ > 1 ? slots : 0) && j_side_.size() == slots &&
+                    flag_.size() == slots;
+  for (const auto* v : {&shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_})
+    consistent = consistent && v->size() == slots;
+  for (const auto* v : {&shear_jx_, &shear_jy_, &shear_jz_}) consistent = consistent && v->size() == j_slots;
+  for (int c = 0; c < max_pair_constants; ++c)
+    consistent = consistent && constants_[c].size() == (c < constant_count ? slots : 0);
+  if (!consistent)
+    throw SimulationError(r.source() + ": corrupt checkpoint (the pair state does not fit the neighbour list and "
+                                       "this run's contact settings)");
+  two_sided_ = s.two_sided_periodic_pairs;
 }
 
 }  // namespace dilatant

@@ -39,6 +39,14 @@ void ParticleStore::save(BinaryWriter& w) const {
 
 void ParticleStore::load(BinaryReader& r) {
   for_each_field([&](auto& v) { r.array(v); });
+  bool consistent = true;
+  for_each_field([&](const auto& v) { consistent = consistent && v.size() == id.size(); });
+  for (std::size_t n = 0; consistent && n < id.size(); ++n)
+    consistent = radius[n] > 0 && std::isfinite(radius[n]) && mass[n] > 0 && std::isfinite(mass[n]) &&
+                 (group[n] == Group::free || group[n] == Group::kinematic);
+  if (!consistent)
+    throw SimulationError(r.source() + ": corrupt checkpoint (particle fields of unequal length or radii, masses, "
+                                       "groups out of range)");
 }
 
 void ParticleStore::permute(const std::vector<std::size_t>& order) {

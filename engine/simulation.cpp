@@ -49,7 +49,8 @@ Simulation::Simulation(const Domain& domain, std::vector<Material> materials, co
 
 void Simulation::add_particle(const ParticleInit& p) {
   if (set_up_) throw SimulationError("particles must be added before the first step");
-  if (!(p.radius > 0)) throw SimulationError("particle id " + std::to_string(p.id) + ": radius must be positive");
+  if (!(p.radius > 0) || !std::isfinite(p.radius))
+    throw SimulationError("particle id " + std::to_string(p.id) + ": radius must be positive and finite");
   if (p.id < 0) throw SimulationError("particle ids must not be negative (got " + std::to_string(p.id) + ")");
   if (p.material < 0 || static_cast<std::size_t>(p.material) >= materials_.size())
     throw SimulationError("particle id " + std::to_string(p.id) + ": material " + std::to_string(p.material) +
@@ -81,7 +82,17 @@ void Simulation::update_kick_factors() {
 
 void Simulation::update_index_of_id() {
   int64_t max_id = -1;
-  for (int64_t id : store_.id) max_id = std::max(max_id, id);
+  for (int64_t id : store_.id) {
+    if (id < 0) throw SimulationError("particle ids must not be negative (got " + std::to_string(id) + ")");
+    max_id = std::max(max_id, id);
+  }
+  // The index is sized by the largest id: ids far sparser than the particles would
+  // make it absurdly large (an id of 1e15 asks for 8 PB).
+  const uint64_t allowed = 64 * static_cast<uint64_t>(store_.size()) + 1024;
+  if (static_cast<uint64_t>(max_id) >= allowed)
+    throw SimulationError("particle ids are too sparse: the largest is " + std::to_string(max_id) + " for " +
+                          std::to_string(store_.size()) + " particles; ids must be below 64 x particles + 1024 = " +
+                          std::to_string(allowed) + " (renumber them)");
   index_of_id_.assign(static_cast<std::size_t>(max_id + 1), -1);
   for (std::size_t n = 0; n < store_.size(); ++n) {
     int64_t& slot = index_of_id_[static_cast<std::size_t>(store_.id[n])];
@@ -92,9 +103,9 @@ void Simulation::update_index_of_id() {
 
 void Simulation::setup() {
   if (set_up_) return;
-  if (store_.size() > 64 * (static_cast<std::size_t>(*std::max_element(store_.id.begin(), store_.id.end())) + 1))
-    throw SimulationError("particle ids are too sparse");
+  if (store_.size() == 0) throw SimulationError("no particles to simulate");
   update_index_of_id();
+  check_cell_count();
   rebuild(true);
   compute_forces(ForcePass::setup);  // also reports overlaps beyond the sane fraction
   check_health("set-up");
@@ -133,6 +144,23 @@ void Simulation::rebuild(bool reorder) {
   else
     pairs_.adopt(neighbors_, store_, domain_.minimum_image(), settings_, carried, index_of_id_, scheduler_);
   wall_contacts_.build(walls_, store_, grid_, settings_.skin, reorder ? &order : nullptr);
+}
+
+void Simulation::check_cell_count() const {
+  // The cell grid's neighbour table costs about 250 bytes a cell: a box far larger
+  // than its particles need (1 m for 0.8 mm grains) would ask for terabytes.
+  const double rmax = *std::max_element(store_.radius.begin(), store_.radius.end());
+  const double width = 2 * rmax + settings_.skin;
+  double cells = 1;
+  for (int a = 0; a < 3; ++a) cells *= std::max(1.0, std::floor(domain_.length(a) / width));
+  const double allowed = std::max(double{1 << 21}, 64.0 * static_cast<double>(store_.size()));
+  if (!(cells <= allowed)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.3g cells of %.3g m (2 x the largest radius + skin), at most %.3g for %zu particles",
+                  cells, width, allowed, store_.size());
+    throw SimulationError(std::string("domain ") + vec_text(domain_.lo) + " to " + vec_text(domain_.hi) + ": " + buf +
+                          ": the box is far larger than its particles need (shrink it)");
+  }
 }
 
 void Simulation::bin_grid() {
@@ -343,8 +371,8 @@ namespace dilatant {
 namespace {
 constexpr uint64_t checkpoint_magic = 0x544b43544e414c49ULL;  // "ILANTCKT"
 // 2: walls through a candidate list; 3: the force task plan rebuilt on load, not stored;
-// 4: the j-side histories of pairs across a periodic boundary
-constexpr uint32_t checkpoint_version = 4;
+// 4: the j-side histories of pairs across a periodic boundary; 5: a checksum at the end
+constexpr uint32_t checkpoint_version = 5;
 }  // namespace
 
 void Simulation::save_checkpoint(const std::string& path) const {
@@ -366,9 +394,14 @@ void Simulation::save_checkpoint(const std::string& path) const {
 }
 
 void Simulation::load_checkpoint(const std::string& path) {
+  BinaryReader r(path);
+  load_checkpoint(r);
+}
+
+void Simulation::load_checkpoint(BinaryReader& r) {
+  const std::string& path = r.source();
   if (set_up_ || store_.size() != 0)
     throw SimulationError(path + ": load a checkpoint into a fresh simulation without particles");
-  BinaryReader r(path);
   uint64_t magic = 0;
   uint32_t version = 0;
   r.value(magic), r.value(version);
@@ -376,7 +409,11 @@ void Simulation::load_checkpoint(const std::string& path) {
   if (version != checkpoint_version)
     throw SimulationError(path + ": checkpoint version " + std::to_string(version) + ", this build reads " +
                           std::to_string(checkpoint_version));
+  r.verify_checksum();
   r.value(step_), r.value(time_);
+  if (step_ < 0 || !std::isfinite(time_) || time_ < 0)
+    throw SimulationError(path + ": corrupt checkpoint (step " + std::to_string(step_) + ", time " +
+                          std::to_string(time_) + ")");
   uint64_t walls = 0;
   r.value(walls);
   if (walls != walls_.size())
@@ -384,10 +421,17 @@ void Simulation::load_checkpoint(const std::string& path) {
                           std::to_string(walls_.size()));
   for (Wall& wall : walls_) r.value(wall.origin);
   store_.load(r);
-  neighbors_.load(r);
+  const std::size_t n = store_.size();
+  if (n == 0) throw SimulationError(path + ": corrupt checkpoint (no particles)");
+  for (std::size_t k = 0; k < n; ++k)
+    if (store_.material[k] < 0 || static_cast<std::size_t>(store_.material[k]) >= materials_.size())
+      throw SimulationError(path + ": corrupt checkpoint (particle " + std::to_string(k) + " has material " +
+                            std::to_string(store_.material[k]) + " of " + std::to_string(materials_.size()) + ")");
+  neighbors_.load(r, n);
   force_tasks_.build(neighbors_, scheduler_);
-  pairs_.load(r);
-  wall_contacts_.load(r, walls_.size(), store_.size());
+  pairs_.load(r, neighbors_.pair_count(), settings_);
+  wall_contacts_.load(r, walls_.size(), n);
+  r.expect_end();
   update_index_of_id();
   update_kick_factors();
   bin_grid();  // read by the walls' candidate search between rebuilds (refresh_if_moved)

@@ -317,7 +317,7 @@ void WallContacts::load(BinaryReader& r, std::size_t walls, std::size_t particle
   for (std::size_t k = 0; consistent && k < wall_.size(); ++k)
     consistent = wall_[k] >= 0 && static_cast<std::size_t>(wall_[k]) < walls;
   for_each_slot_array([&](auto& v) { consistent = consistent && v.size() == wall_.size(); });
-  if (!consistent) throw SimulationError("checkpoint: the wall contact list is corrupt");
+  if (!consistent) throw SimulationError(r.source() + ": corrupt checkpoint (the wall contact list is inconsistent)");
 }
 
 }  // namespace dilatant

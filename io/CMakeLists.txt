@@ -3,6 +3,7 @@ add_library(dilatant_io STATIC
   src/hdf5_access.cpp
   src/metadata_io.cpp
   src/frame_index.cpp
+  src/space_reservation.cpp
   src/xdmf_sidecar.cpp
   src/frame_writer.cpp
   src/frame_reader.cpp)

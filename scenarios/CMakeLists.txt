@@ -2,6 +2,7 @@ add_library(dilatant_scenarios STATIC
   lammps_data.cpp
   lammps_dump.cpp
   packing.cpp
+  stop_request.cpp
   sheared_bed.cpp)
 target_include_directories(dilatant_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dilatant_scenarios PUBLIC dilatant_engine PRIVATE dilatant_warnings)

@@ -16,6 +16,11 @@ constexpr double pi = 3.14159265358979323846;
 
 Vec3d vec(const Real3& a) { return {a[0], a[1], a[2]}; }
 
+std::filesystem::path export_path(const std::string& name, const std::string& out_dir) {
+  return std::filesystem::path(name).is_absolute() ? std::filesystem::path(name)
+                                                   : std::filesystem::path(out_dir) / name;
+}
+
 class Box : public Scenario {
  public:
   std::string name() const override { return "box"; }
@@ -52,6 +57,16 @@ class Box : public Scenario {
     if (!(l.x > 0 && l.y > 0 && l.z > 0))
       throw ConfigError(c.describe("box.hi") + "must exceed box.lo = " + to_toml_value(c.value("box.lo")) +
                         " on every axis");
+    // As the engine's cell grid allows (Simulation::check_cell_count): a box far
+    // larger than its particles need is refused before the insertion.
+    const double width = run.diameter_max + run.settings.skin;
+    const double cells = std::max(1.0, std::floor(l.x / width)) * std::max(1.0, std::floor(l.y / width)) *
+                         std::max(1.0, std::floor(l.z / width));
+    const double allowed = std::max(double{1 << 21}, 64.0 * static_cast<double>(run.count));
+    if (cells > allowed)
+      throw ConfigError(c.describe("box.hi") + "the box is " + std::to_string(cells) + " cells of " +
+                        millimetres(width) + " (largest diameter + skin); at most " + std::to_string(allowed) +
+                        " for " + std::to_string(run.count) + " particles: shrink the box");
     const double phi = static_cast<double>(run.count) * pi / 6 *
                        mean_diameter_cubed(run.diameter_min, run.diameter_max) / (l.x * l.y * l.z);
     if (phi > 0.25)
@@ -103,7 +118,10 @@ class Box : public Scenario {
       }
     }
     for (const PlaneWallSpec& w : c.walls("box.walls")) {
-      Wall plane = Wall::plane(w.point, (1 / std::sqrt(dot(w.normal, w.normal))) * w.normal);
+      // Scaled by its largest component first, so that 1e200 or 1e-200 normalise.
+      const double scale = std::max({std::abs(w.normal.x), std::abs(w.normal.y), std::abs(w.normal.z)});
+      const Vec3d n = (1 / scale) * w.normal;
+      Wall plane = Wall::plane(w.point, (1 / std::sqrt(dot(n, n))) * n);
       plane.velocity = w.velocity;
       plane.translates = w.translates;
       s.walls.push_back(plane);
@@ -125,15 +143,28 @@ class Box : public Scenario {
     return {sim.kinetic_energy(), v.x, v.y, v.z, static_cast<double>(sim.pair_contact_records().size())};
   }
 
+  std::string input_source(const Config& c) const override {
+    return c.text("box.import").empty() ? c.text("box.import_data") : c.text("box.import");
+  }
+
+  void check_output(const Config& c, const std::string& out_dir) const override {
+    const std::string name = c.text("box.export");
+    if (name.empty()) return;
+    const std::filesystem::path target = export_path(name, out_dir);
+    std::error_code error;
+    const std::filesystem::path parent = target.parent_path().empty() ? "." : target.parent_path();
+    if (!std::filesystem::is_directory(parent, error))
+      throw ConfigError(c.describe("box.export") + "no directory " + parent.string() +
+                        " to write it in (relative names are inside --out)");
+  }
+
   void save_state(RunState& st) const override { st.set_int("box.first_step", first_step_); }
   void load_state(const RunState& st) override { first_step_ = st.get_int("box.first_step"); }
 
   void finish(const Simulation& sim, const Config& c, const std::string& out_dir) override {
     const std::string name = c.text("box.export");
     if (name.empty()) return;
-    const std::filesystem::path path = std::filesystem::path(name).is_absolute()
-                                           ? std::filesystem::path(name)
-                                           : std::filesystem::path(out_dir) / name;
+    const std::filesystem::path path = export_path(name, out_dir);
     const DumpFrame f =
         dump_frame(sim, first_step_ + sim.step(), [](const ParticleInit& p) { return p.material + 1; });
     write_dump(path.string(), f);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -257,8 +258,13 @@ void Config::check(const ConfigKey& key, const ConfigValue& v, const std::string
     if (!ok) throw ConfigError(where + "allowed: " + list);
   }
   if (auto w = std::get_if<std::vector<PlaneWallSpec>>(&v)) {
-    for (const PlaneWallSpec& p : *w)
-      if (!(std::sqrt(dot(p.normal, p.normal)) > 0)) throw ConfigError(where + "a wall normal must not be zero");
+    for (const PlaneWallSpec& p : *w) {
+      for (const Vec3d& c : {p.point, p.normal, p.velocity})
+        if (!(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)))
+          throw ConfigError(where + "a wall's point, normal and velocity must be finite numbers");
+      if (p.normal.x == 0 && p.normal.y == 0 && p.normal.z == 0)
+        throw ConfigError(where + "a wall normal must not be zero");
+    }
   }
 }
 
@@ -322,12 +328,18 @@ void Config::load_text(const std::string& text, const std::string& source) {
 }
 
 void Config::load_file(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw ConfigError(path + (std::filesystem::exists(path, error) ? ": not a regular file (a directory?)" : ": no such file") +
+                      "; --config takes a TOML file");
   FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw ConfigError(path + ": cannot open config file");
   std::string text;
   char buf[4096];
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
+  const bool failed = std::ferror(f) != 0;
   std::fclose(f);
+  if (failed) throw ConfigError(path + ": cannot read config file");
   load_text(text, path);
 }
 

@@ -1,6 +1,7 @@
 #include "dilatant/scenarios/lammps_data.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -21,10 +22,10 @@ double number(const std::string& path, std::size_t line, const std::string& text
   try {
     std::size_t used = 0;
     const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
+    if (used == text.size() && std::isfinite(v)) return v;
   } catch (const std::exception&) {
   }
-  fail(path, line, std::string(what) + " '" + text + "' is not a number");
+  fail(path, line, std::string(what) + " '" + text + "' is not a finite number");
 }
 
 long long integer(const std::string& path, std::size_t line, const std::string& text, const char* what) {
@@ -74,6 +75,7 @@ DumpFrame read_data_file(const std::string& path) {
   bool bounds[3] = {false, false, false};
   bool have_atoms = false, have_velocities = false;
   std::map<int64_t, std::size_t> index;  // id -> position in frame.particles
+  std::map<int64_t, std::size_t> line_of;  // id -> line
   struct Velocity {
     std::size_t line;
     Vec3d v, w;
@@ -130,6 +132,7 @@ DumpFrame read_data_file(const std::string& path) {
           for (std::size_t k = 7; k < r.size(); ++k) integer(path, line, r[k], "image flag");
           if (!index.emplace(d.particle.id, frame.particles.size()).second)
             fail(path, line, "atom id " + r[0] + " appears twice");
+          line_of[d.particle.id] = line;
           frame.particles.push_back(d);
         }
         have_atoms = true;
@@ -157,10 +160,13 @@ DumpFrame read_data_file(const std::string& path) {
     // Header lines.
     if (t.size() == 2 && t[1] == "atoms") {
       natoms = integer(path, line, t[0], "atom count");
-      if (natoms < 0) fail(path, line, "atom count " + t[0] + " must not be negative");
+      if (natoms < 1 || natoms > static_cast<long long>(max_dump_atoms))
+        fail(path, line, "atom count " + t[0] + " must be from 1 to " + std::to_string(static_cast<long long>(max_dump_atoms)));
     } else if (t.size() == 3 && t[1] == "atom" && t[2] == "types") {
       ntypes = integer(path, line, t[0], "atom type count");
-      if (ntypes < 1) fail(path, line, "atom type count " + t[0] + " must be at least 1");
+      if (ntypes < 1 || ntypes > static_cast<long long>(max_dump_types))
+        fail(path, line, "atom type count " + t[0] + " must be from 1 to " +
+                             std::to_string(static_cast<long long>(max_dump_types)) + " (one material each)");
     } else if (t.size() == 4 && t[2].size() == 3 && t[2].substr(1) == "lo" && t[3] == t[2].substr(0, 1) + "hi" &&
                (t[2][0] == 'x' || t[2][0] == 'y' || t[2][0] == 'z')) {
       const int a = t[2][0] - 'x';
@@ -180,6 +186,7 @@ DumpFrame read_data_file(const std::string& path) {
     }
   }
   if (!have_atoms) throw SimulationError(path + ": no 'Atoms' section found");
+  check_id_density(path, frame, line_of);
   for (const auto& [id, v] : velocities) {
     const auto it = index.find(id);
     if (it == index.end())

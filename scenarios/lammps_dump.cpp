@@ -1,6 +1,7 @@
 #include "dilatant/scenarios/lammps_dump.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -20,13 +21,37 @@ double number(const std::string& path, std::size_t line, const std::string& text
   try {
     std::size_t used = 0;
     const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
+    if (used == text.size() && std::isfinite(v)) return v;
   } catch (const std::exception&) {
   }
-  fail(path, line, "'" + text + "' is not a number");
+  fail(path, line, "'" + text + "' is not a finite number");
+}
+
+// A whole number in [lo, hi], written as an integer or as a float with no fraction
+// (LAMMPS writes ids and types as integers; a converted file may say 1.0).
+int64_t whole(const std::string& path, std::size_t line, const std::string& text, const char* what, double lo,
+              double hi) {
+  const double v = number(path, line, text);
+  if (v != std::floor(v) || v < lo || v > hi) {
+    char range[96];
+    std::snprintf(range, sizeof range, "a whole number from %.17g to %.17g", lo, hi);
+    fail(path, line, std::string(what) + " '" + text + "' must be " + range);
+  }
+  return static_cast<int64_t>(v);
 }
 
 }  // namespace
+
+void check_id_density(const std::string& path, const DumpFrame& frame, const std::map<int64_t, std::size_t>& line_of) {
+  // As Simulation allows (an index sized by the largest id).
+  const auto largest = line_of.rbegin();
+  const uint64_t allowed = 64 * static_cast<uint64_t>(frame.particles.size()) + 1024;
+  if (largest != line_of.rend() && static_cast<uint64_t>(largest->first) >= allowed)
+    throw SimulationError(path + ":" + std::to_string(largest->second) + ": atom id " + std::to_string(largest->first) +
+                          " is too sparse for " + std::to_string(frame.particles.size()) +
+                          " atoms: ids must be below 64 x atoms + 1024 = " + std::to_string(allowed) +
+                          " (renumber them)");
+}
 
 DumpFrame read_dump(const std::string& path) {
   std::ifstream in(path);
@@ -39,14 +64,15 @@ DumpFrame read_dump(const std::string& path) {
     if (!std::getline(in, text)) fail(path, line, std::string("file ends before ") + what);
     ++line;
   };
+  std::map<int64_t, std::size_t> first_line;  // id -> line
   while (std::getline(in, text)) {
     ++line;
     if (text.rfind("ITEM: TIMESTEP", 0) == 0) {
       next("the timestep");
-      frame.step = static_cast<int64_t>(number(path, line, text));
+      frame.step = whole(path, line, text, "the timestep", 0, 9007199254740992.0);
     } else if (text.rfind("ITEM: NUMBER OF ATOMS", 0) == 0) {
       next("the atom count");
-      natoms = static_cast<std::size_t>(number(path, line, text));
+      natoms = static_cast<std::size_t>(whole(path, line, text, "the atom count", 1, max_dump_atoms));
     } else if (text.rfind("ITEM: BOX BOUNDS", 0) == 0) {
       std::istringstream flags(text.substr(16));
       std::string f;
@@ -58,6 +84,7 @@ DumpFrame read_dump(const std::string& path) {
         std::string lo, hi;
         if (!(b >> lo >> hi)) fail(path, line, "expected two box bounds");
         const double l = number(path, line, lo), h = number(path, line, hi);
+        if (!(h > l)) fail(path, line, "box bounds " + lo + " " + hi + ": hi must exceed lo");
         (a == 0 ? frame.domain.lo.x : a == 1 ? frame.domain.lo.y : frame.domain.lo.z) = l;
         (a == 0 ? frame.domain.hi.x : a == 1 ? frame.domain.hi.y : frame.domain.hi.z) = h;
       }
@@ -65,7 +92,8 @@ DumpFrame read_dump(const std::string& path) {
       std::istringstream h(text.substr(11));
       std::map<std::string, std::size_t> col;
       std::string name;
-      for (std::size_t c = 0; h >> name; ++c) col[name] = c;
+      for (std::size_t c = 0; h >> name; ++c)
+        if (!col.emplace(name, c).second) fail(path, line, "ITEM: ATOMS names the column '" + name + "' twice");
       for (const char* need : {"id", "x", "y", "z"})
         if (!col.count(need)) fail(path, line, std::string("ITEM: ATOMS has no '") + need + "' column");
       if (!col.count("radius") && !col.count("diameter"))
@@ -82,10 +110,16 @@ DumpFrame read_dump(const std::string& path) {
         if (v.size() < col.size()) fail(path, line, "row has " + std::to_string(v.size()) + " of " +
                                                         std::to_string(col.size()) + " columns");
         DumpParticle d;
-        d.particle.id = static_cast<int64_t>(get(v, "id", 0));
-        d.type = static_cast<int>(get(v, "type", 1));
+        d.particle.id = whole(path, line, v[col["id"]], "atom id", 1, 9007199254740992.0);
+        if (!first_line.emplace(d.particle.id, line).second)
+          fail(path, line, "atom id " + v[col["id"]] + " appears twice (first on line " +
+                               std::to_string(first_line[d.particle.id]) + ")");
+        d.type = col.count("type") ? static_cast<int>(whole(path, line, v[col["type"]], "atom type", 1, max_dump_types))
+                                   : 1;
         d.particle.radius = col.count("radius") ? get(v, "radius", 0) : 0.5 * get(v, "diameter", 0);
+        if (!(d.particle.radius > 0)) fail(path, line, "radius/diameter must be positive");
         d.mass = get(v, "mass", 0);
+        if (col.count("mass") && !(d.mass > 0)) fail(path, line, "mass must be positive");
         d.particle.position = {get(v, "x", 0), get(v, "y", 0), get(v, "z", 0)};
         d.particle.velocity = {get(v, "vx", 0), get(v, "vy", 0), get(v, "vz", 0)};
         d.particle.angular_velocity = {get(v, "omegax", 0), get(v, "omegay", 0), get(v, "omegaz", 0)};
@@ -96,6 +130,8 @@ DumpFrame read_dump(const std::string& path) {
     }
   }
   if (!have_atoms) throw SimulationError(path + ": no 'ITEM: ATOMS' section found");
+  if (frame.particles.empty()) throw SimulationError(path + ": no atoms (ITEM: NUMBER OF ATOMS missing before ITEM: ATOMS)");
+  check_id_density(path, frame, first_line);
   return frame;
 }
 
@@ -120,8 +156,10 @@ void write_dump(const std::string& path, const DumpFrame& frame) {
                  p.angular_velocity.y, p.angular_velocity.z);
   }
   // Written to a temporary name and renamed, so a killed run never leaves half a file.
-  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0)
+  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());  // no stray half file beside the target
     throw SimulationError(path + ": writing the dump file failed");
+  }
 }
 
 DumpFrame dump_frame(const Simulation& sim, int64_t step, const std::function<int(const ParticleInit&)>& type_of) {

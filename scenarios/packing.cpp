@@ -1,5 +1,7 @@
 #include "dilatant/scenarios/packing.hpp"
 
+#include "dilatant/scenarios/stop_request.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -118,6 +120,7 @@ void settle(Simulation& sim, double g, double mean_diameter, double mean_mass, i
   constexpr int64_t chunk = 1000, min_steps = 20000;
   for (int64_t done = 0; done < max_steps; done += chunk) {
     sim.run(chunk);
+    if (stop_signal_number() != 0) throw StopRequested("stopped while settling the packing; nothing was written");
     const double v_rms = std::sqrt(2 * sim.kinetic_energy() / (mean_mass * n));
     if (done + chunk > min_steps && v_rms < v_settled) return;
   }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <unistd.h>
+
 namespace dilatant {
 
 namespace {
@@ -109,6 +111,17 @@ RunParameters derive_run_parameters(const Config& c) {
 
   p.contact_duration =
       contact_duration(p.material, s.contact, s.model, p.diameter_min, c.real("contact.impact_velocity"));
+  if (!(p.contact_duration > 0) || !std::isfinite(p.contact_duration))
+    throw ConfigError(c.describe("particles.diameter_min_ratio") + "with particles.mean_diameter = " +
+                      fmt4(p.mean_diameter) + " m and the material, the contact duration of the smallest particles (" +
+                      fmt4(p.diameter_min) + " m) is not a positive number: use a less extreme size range or material");
+  // A particle costs about 1.2 KB in the engine (store, lists, histories); 2 KB
+  // with the insertion and output copies. A count the machine cannot hold is
+  // refused here rather than failing to allocate half way through the set-up.
+  const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  if (memory > 0 && static_cast<double>(p.count) * 2048 > memory)
+    throw ConfigError(c.describe("particles.count") + "needs about " + fmt4(static_cast<double>(p.count) * 2048 / 1e9) +
+                      " GB, more than this machine's " + fmt4(memory / 1e9) + " GB");
   if (s.timestep > 0.1 * p.contact_duration)
     throw ConfigError(c.describe("numerics.timestep") + "above a tenth of the shortest contact duration (t_c = " +
                       fmt4(p.contact_duration * 1e6) + " us for two particles of " +
@@ -116,11 +129,20 @@ RunParameters derive_run_parameters(const Config& c) {
                       "): must be <= " + fmt4(0.1 * p.contact_duration) + " s");
   if (s.skin > p.diameter_min)
     throw ConfigError(c.describe("numerics.skin") + "must not exceed the smallest diameter (" +
-                      fmt4(p.diameter_min) + " m)");
+                      fmt4(p.diameter_min) + " m = particles.mean_diameter x particles.diameter_min_ratio)");
 
   const double dt = s.timestep;
+  // Steps are counted in 64-bit integers; 2^62 keeps step + frame_steps from overflowing.
+  constexpr double max_steps = 4.6e18;
+  auto steps_in = [&](const char* key) {
+    const double n = c.real(key) / dt;
+    if (!(n <= max_steps))
+      throw ConfigError(c.describe(key) + "is " + fmt4(n) + " timesteps of " + fmt4(dt) + " s; at most " +
+                        fmt4(max_steps) + " (" + fmt4(max_steps * dt) + " s)");
+    return static_cast<int64_t>(std::llround(n));
+  };
   auto steps_of = [&](const char* key) {
-    const int64_t n = static_cast<int64_t>(std::llround(c.real(key) / dt));
+    const int64_t n = steps_in(key);
     if (n < 1) throw ConfigError(c.describe(key) + "shorter than one timestep (" + fmt4(dt) + " s)");
     return n;
   };
@@ -130,7 +152,7 @@ RunParameters derive_run_parameters(const Config& c) {
     throw ConfigError(c.describe("run.frame_every") + "must be a whole multiple of run.series_every (" +
                       fmt4(c.real("run.series_every")) + " s), so checkpoints fall on series rows");
   p.end_step = c.integer("run.steps") > 0 ? c.integer("run.steps")
-                                          : static_cast<int64_t>(std::llround(c.real("run.duration") / dt));
+                                          : steps_in("run.duration");
   p.checkpoint_every = c.integer("run.checkpoint_every");
   return p;
 }

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
+#include <new>
 #include <optional>
 
 #include <CLI/CLI.hpp>
@@ -19,6 +21,7 @@
 #include "dilatant/scenarios/frame_capture.hpp"
 #include "dilatant/scenarios/progress.hpp"
 #include "dilatant/scenarios/series_file.hpp"
+#include "dilatant/scenarios/stop_request.hpp"
 
 namespace dilatant {
 
@@ -26,12 +29,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-volatile std::sig_atomic_t stop_signal = 0;
-
 extern "C" void request_stop(int sig) {
-  stop_signal = sig;
+  record_stop_signal(sig);
   std::signal(sig, SIG_DFL);  // a second signal ends the process at once
 }
+
+// As box.import_free_type allows: one material per type.
+constexpr int64_t max_materials = 1000;
 
 struct Options {
   std::string config_file, out;
@@ -134,6 +138,7 @@ class Run {
 
  private:
   std::unique_ptr<Simulation> make_simulation(const ScenarioSetup& setup) const;
+  void check_unchanged_physics(const RunState& state) const;
   void write_frame();
   void write_series_row();
   void checkpoint();
@@ -161,6 +166,22 @@ std::unique_ptr<Simulation> Run::make_simulation(const ScenarioSetup& setup) con
   return sim;
 }
 
+// A resumed run keeps its physics: every key but run.* must have the value the
+// checkpoint was written with (config.toml edited, or --set, in between).
+void Run::check_unchanged_physics(const RunState& state) const {
+  for (const auto& [stored_key, stored] : state.texts()) {
+    if (stored_key.rfind("config.", 0) != 0) continue;
+    const std::string name = stored_key.substr(7);
+    if (!config_.has(name))
+      throw ConfigError(paths_.config() + ": key '" + name + "' of the checkpointed run is unknown to this build");
+    const std::string now = to_toml_value(config_.value(name));
+    if (now != stored)
+      throw ConfigError(config_.source_of(name) + ": key '" + name + "' = " + now + ", but the run was checkpointed with " +
+                        stored + ": a resumed run keeps its physics, only run.* keys may change (restore the value, "
+                        "or start a new run)");
+  }
+}
+
 void Run::write_frame() {
   frames_->append(capture_frame(*sim_));
   ++frames_written_;
@@ -181,6 +202,8 @@ void Run::checkpoint() {
   state.set_int("run.step", step);
   state.set_int("run.series_bytes", series_->bytes());
   state.set_int("run.frames", frames_written_);
+  for (const auto& [name, key] : config_.keys())
+    if (name.rfind("run.", 0) != 0) state.set_text("config." + name, to_toml_value(key.value));
   scenario_.save_state(state);
   state.save(paths_.state(step));
   // The pointer file is the commit point; the previous pair is removed only after it.
@@ -209,27 +232,44 @@ int Run::execute() {
   if (options_.resume) {
     const int64_t step = latest_checkpoint_step(paths_);
     const RunState state = RunState::load(paths_.state(step));
+    check_unchanged_physics(state);
     setup_.domain = state.domain();
     setup_.gravity = state.gravity();
     setup_.walls = state.walls();
-    setup_.material_count = static_cast<std::size_t>(state.get_int("setup.material_count"));
+    setup_.material_count = static_cast<std::size_t>(state.get_int("setup.material_count", 1, max_materials));
     sim_ = make_simulation(setup_);
     sim_->load_checkpoint(paths_.engine(step));
+    if (sim_->step() != step)
+      throw SimulationError(paths_.engine(step) + ": holds step " + std::to_string(sim_->step()) + ", its name says " +
+                            std::to_string(step));
     last_checkpoint_ = step;
-    frames_written_ = state.get_int("run.frames");
+    frames_written_ = state.get_int("run.frames", 0, step + 1);
+    const int64_t series_bytes = state.get_int("run.series_bytes", 0, std::numeric_limits<int64_t>::max());
+    std::error_code size_error;
+    const auto series_size = fs::file_size(paths_.series(), size_error);
+    if (size_error || static_cast<uintmax_t>(series_bytes) > series_size)
+      throw SimulationError(paths_.series() + ": " + (size_error ? "missing" : std::to_string(series_size) + " bytes") +
+                            ", but the checkpoint at step " + std::to_string(step) + " stored " +
+                            std::to_string(series_bytes) + ": the series is shorter than its checkpoint");
     io::WriterOptions wo;
     wo.mode = io::OpenMode::append;
     wo.keep_frames_up_to = step;
     frames_ = std::make_unique<io::FrameWriter>(paths_.frames(), meta, wo);
-    series_ = std::make_unique<SeriesFile>(paths_.series(), state.get_int("run.series_bytes"));
+    series_ = std::make_unique<SeriesFile>(paths_.series(), series_bytes);
     scenario_.start(*sim_, config_);
     scenario_.load_state(state);
   } else {
     setup_ = scenario_.build(config_, params_);
     sim_ = make_simulation(setup_);
-    for (const ParticleInit& p : setup_.particles) sim_->add_particle(p);
-    setup_.particles.clear();
-    sim_->setup();
+    try {
+      for (const ParticleInit& p : setup_.particles) sim_->add_particle(p);
+      setup_.particles.clear();
+      sim_->setup();
+    } catch (const SimulationError& e) {
+      const std::string source = scenario_.input_source(config_);
+      if (source.empty()) throw;
+      throw SimulationError(source + ": " + e.what());
+    }
     if (options_.overwrite) remove_earlier_outputs(paths_);
     meta.domain = frame_domain(setup_.domain, setup_.gravity, params_.material.density, params_.mean_diameter);
     frames_ = std::make_unique<io::FrameWriter>(paths_.frames(), meta);
@@ -252,19 +292,19 @@ int Run::execute() {
     if (sim_->step() % params_.series_steps == 0) write_series_row();
     if (sim_->step() % params_.frame_steps == 0) {
       write_frame();
-      if (frames_written_ % params_.checkpoint_every == 0 || stop_signal != 0) checkpoint();
-      if (stop_signal != 0) break;
+      if (frames_written_ % params_.checkpoint_every == 0 || stop_signal_number() != 0) checkpoint();
+      if (stop_signal_number() != 0) break;
     }
     progress.update(sim_->step());
   }
   progress.finish(sim_->step());
   checkpoint();
   series_->flush();
-  if (stop_signal != 0) {
+  if (stop_signal_number() != 0) {
     std::fprintf(stderr, "%s: stopped by signal %d at step %lld; continue with --resume --out %s\n",
-                 scenario_.name().c_str(), static_cast<int>(stop_signal), static_cast<long long>(sim_->step()),
+                 scenario_.name().c_str(), stop_signal_number(), static_cast<long long>(sim_->step()),
                  paths_.dir.c_str());
-    return 128 + stop_signal;
+    return 128 + stop_signal_number();
   }
   scenario_.finish(*sim_, config_, paths_.dir);
   if (!options_.quiet)
@@ -297,6 +337,9 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
   app.add_flag("--overwrite", o.overwrite, "replace an earlier run's outputs in --out")->excludes(resume);
   app.add_flag("--print-config", o.print_config, "print the resolved configuration and exit");
   CLI11_PARSE(app, argc, argv);
+  // Past the file size limit (ulimit -f) a write fails with EFBIG, which the writers
+  // report, instead of the signal ending the process with files half written.
+  std::signal(SIGXFSZ, SIG_IGN);
 
   try {
     const Paths paths(o.out);
@@ -311,6 +354,7 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
       return 0;
     }
     prepare_output_dir(o, paths);
+    scenario.check_output(config, paths.dir);
     Run run(scenario, config, params, paths, o);
     return run.execute();
   } catch (const ConfigError& e) {
@@ -321,6 +365,13 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
     std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
   } catch (const fs::filesystem_error& e) {
     std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
+  } catch (const StopRequested& e) {
+    std::fprintf(stderr, "%s: %s (signal %d)\n", program.c_str(), e.what(), stop_signal_number());
+    return 128 + stop_signal_number();
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "%s: out of memory (the input asks for more than this machine has)\n", program.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", program.c_str(), e.what());
   }
   return 1;
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <cstdio>
+#include <new>
 #include <iostream>
 
 #include "dilatant/analysis/pipeline.hpp"
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
     if (app.count("--threads")) config.threads = threads;
     if (app.count("--python")) config.python = python;
     if (app.count("--plot-script")) config.plot_script = plot_script;
+    validate(config);
 
     const auto start = std::chrono::steady_clock::now();
     tbb::task_arena arena(config.threads > 0 ? config.threads : tbb::task_arena::automatic);
@@ -123,6 +125,9 @@ int main(int argc, char** argv) {
         return 2;
       }
     }
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "dilatant-analyze: out of memory (the frames or options ask for more than this machine has)\n");
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dilatant-analyze: %s\n", e.what());
     return 1;

@@ -1,5 +1,7 @@
 #include "dilatant/analysis/analysis_config.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <set>
 #include <stdexcept>
 #include <toml++/toml.h>
@@ -104,6 +106,39 @@ void load_toml_config(const std::string& path, AnalysisConfig& c) {
     read(*p, "python", c.python);
     read(*p, "script", c.plot_script);
   }
+}
+
+namespace {
+void check_count(const char* what, long double value, long double lo, long double hi) {
+  if (value < lo || value > hi) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " = %.0Lf: allowed %.0Lf to %.0Lf", value, lo, hi);
+    throw std::invalid_argument(std::string(what) + buf);
+  }
+}
+void check_real(const char* what, double value, bool positive) {
+  if (!std::isfinite(value) || (positive ? !(value > 0) : value < 0))
+    throw std::invalid_argument(std::string(what) + " = " + std::to_string(value) + ": must be a finite " +
+                                (positive ? "positive" : "non-negative") + " number");
+}
+}  // namespace
+
+void validate(const AnalysisConfig& c) {
+  // Each position costs a profile row and its points' kernel sums; 100,000 is far
+  // beyond any resolution the kernel width allows, and keeps the arrays small.
+  check_count("--positions ([layered] positions)", c.layered.positions, 1, 100000);
+  check_count("--positions ([hopper] positions)", c.hopper.positions, 1, 100000);
+  check_count("[layered] points_x", c.layered.points_x, 1, 1000);
+  check_count("[layered] points_y", c.layered.points_y, 1, 1000);
+  check_count("[hopper] points_y", c.hopper.points_y, 1, 1000);
+  // Replicates are kept to take their spread: 1e6 is 1000 times the default.
+  check_count("--bootstrap ([fit] bootstrap)", c.bootstrap.replicates, 0, 1000000);
+  check_count("--threads", c.threads, 0, 1024);
+  check_real("--cutoff-diameters", c.cutoff_diameters, true);
+  if (c.cutoff) check_real("--cutoff", *c.cutoff, true);
+  check_real("[layered] wall_clearance_radii", c.layered.wall_clearance_radii, false);
+  for (const auto& z : {c.layered.z_min, c.layered.z_max})
+    if (z && !std::isfinite(*z)) throw std::invalid_argument("--z-range ([layered] z_min, z_max) must be finite");
 }
 
 }  // namespace dilatant::analysis

@@ -2,12 +2,14 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "dilatant/io/io_error.hpp"
 #include "frame_index.hpp"
 #include "hdf5_access.hpp"
 #include "metadata_io.hpp"
+#include "space_reservation.hpp"
 #include "xdmf_sidecar.hpp"
 
 namespace dilatant::io {
@@ -80,6 +82,26 @@ void check_frame(const std::string& file, const Frame& f) {
   check_length(file, f.step, "wall_contact_point", f.wall_contact_point.size(), k);
 }
 
+template <class T> std::uint64_t bytes_of(const std::vector<T>& v) { return v.size() * sizeof(T); }
+
+// An upper bound on what writing the frame adds to the file: its arrays uncompressed
+// (deflate grows incompressible chunks by under 0.1 %), an object header, attribute
+// and chunk index per dataset (about 4 KB each; 16 KB allowed), and the frame's group
+// with the growth of the /frames index (64 KB). Freed space is never reused, so
+// this is new space at the end of the file.
+std::uint64_t frame_bound(const Frame& f) {
+  const std::uint64_t raw = bytes_of(f.id) + bytes_of(f.position) + bytes_of(f.velocity) +
+                            bytes_of(f.angular_velocity) + bytes_of(f.radius) + bytes_of(f.mass) +
+                            bytes_of(f.group) + bytes_of(f.contact_ids) + bytes_of(f.contact_force) +
+                            bytes_of(f.contact_branch) + bytes_of(f.wall_contact_id) +
+                            bytes_of(f.wall_contact_wall) + bytes_of(f.wall_contact_force) +
+                            bytes_of(f.wall_contact_point);
+  return raw + raw / 64 + 14 * 16384 + 65536;
+}
+
+// What the file's metadata alone can add at a flush (creation, dropped frames).
+constexpr std::uint64_t metadata_bound = 256 * 1024;
+
 }  // namespace
 
 struct FrameWriter::Impl {
@@ -88,6 +110,7 @@ struct FrameWriter::Impl {
   Handle file;
   Handle frames;
   std::vector<XdmfFrame> written;
+  std::uint64_t largest_growth = 0;  // the most one frame has added, a check on frame_bound
 };
 
 FrameWriter::FrameWriter(const std::string& path, const RunMetadata& metadata, WriterOptions options)
@@ -116,7 +139,9 @@ FrameWriter::FrameWriter(const std::string& path, const RunMetadata& metadata, W
       const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get()));
       impl_->written.push_back({entry.step, read_double_attribute(at, "time"), n});
     }
+    reserve_space(impl_->file.get(), path, metadata_bound, "the frame index after dropping frames");
     if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path + ": cannot flush");
+    release_unused_space(impl_->file.get());
     if (options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);
     return;
   }
@@ -130,7 +155,9 @@ FrameWriter::FrameWriter(const std::string& path, const RunMetadata& metadata, W
   impl_->frames =
       group_handle(H5Gcreate2(impl_->file.get(), frames_group_name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (!impl_->frames.valid()) throw IoError(path + ": /frames: cannot create group");
+  reserve_space(impl_->file.get(), path, metadata_bound, "the file's metadata");
   if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path + ": cannot flush");
+  release_unused_space(impl_->file.get());
   if (options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);
 }
 
@@ -144,6 +171,12 @@ void FrameWriter::append(const Frame& f) {
     throw IoError(path + ": step " + std::to_string(f.step) + " does not follow the last stored step " +
                   std::to_string(impl_->written.back().step));
   }
+  // Claimed before HDF5 writes anything of the frame (space_reservation.hpp); twice the
+  // most a frame has taken so far, should the bound ever fall short.
+  const std::uint64_t need = std::max(frame_bound(f), 2 * impl_->largest_growth);
+  haddr_t before = 0;
+  H5Fget_eoa(impl_->file.get(), &before);
+  reserve_space(impl_->file.get(), path, need, "the frame at step " + std::to_string(f.step));
   const std::string name = frame_group_name(f.step);
   Handle group =
       group_handle(H5Gcreate2(impl_->frames.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
@@ -169,6 +202,10 @@ void FrameWriter::append(const Frame& f) {
   write_attribute(at, "time", f.time);  // last: marks the frame complete
   group.reset();
   if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path + ": cannot flush");
+  haddr_t after = 0;
+  H5Fget_eoa(impl_->file.get(), &after);
+  impl_->largest_growth = std::max<std::uint64_t>(impl_->largest_growth, after - before);
+  release_unused_space(impl_->file.get());
 
   impl_->written.push_back({f.step, f.time, f.id.size()});
   if (impl_->options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);

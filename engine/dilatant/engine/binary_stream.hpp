@@ -1,7 +1,11 @@
 #pragma once
-// Raw little-endian binary I/O for checkpoints: vectors as (count, bytes). Every
-// read is checked, so a truncated or foreign file is an error, not garbage.
+// Raw little-endian binary I/O for checkpoints: vectors as (count, bytes), and a
+// checksum over every byte at the end. The reader takes the whole file in memory,
+// checks every size against the bytes left before allocating, and the checksum once
+// the caller has read the header, so a truncated, corrupted or foreign file is an
+// error naming the file, never garbage or an absurd allocation.
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <type_traits>
@@ -11,6 +15,22 @@
 
 namespace dilatant {
 
+/// 64-bit FNV-1a over 8-byte words (then the tail bytes): detects flipped bytes,
+/// truncation and swapped blocks; not a defence against a crafted file (the loaders'
+/// consistency checks are).
+inline uint64_t checkpoint_checksum(const char* data, std::size_t size) {
+  uint64_t h = 0xcbf29ce484222325ULL;
+  std::size_t k = 0;
+  for (; k + 8 <= size; k += 8) {
+    uint64_t w;
+    std::memcpy(&w, data + k, 8);
+    h = (h ^ w) * 0x100000001b3ULL;
+    h ^= h >> 29;
+  }
+  for (; k < size; ++k) h = (h ^ static_cast<unsigned char>(data[k])) * 0x100000001b3ULL;
+  return h;
+}
+
 class BinaryWriter {
  public:
   explicit BinaryWriter(const std::string& path) : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
@@ -18,47 +38,84 @@ class BinaryWriter {
   }
   template <class T> void value(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    out_.write(reinterpret_cast<const char*>(&v), sizeof v);
+    append(&v, sizeof v);
   }
   template <class V> void array(const V& v) {
     value(static_cast<uint64_t>(v.size()));
-    out_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(v[0])));
+    append(v.data(), v.size() * sizeof(v[0]));
   }
   void finish() {
+    const uint64_t sum = checkpoint_checksum(bytes_.data(), bytes_.size());
+    append(&sum, sizeof sum);
+    out_.write(bytes_.data(), static_cast<std::streamsize>(bytes_.size()));
     out_.flush();
     if (!out_) throw SimulationError(path_ + ": writing the checkpoint failed (disk full?)");
   }
 
  private:
+  void append(const void* p, std::size_t n) {
+    const char* c = static_cast<const char*>(p);
+    bytes_.insert(bytes_.end(), c, c + n);
+  }
   std::string path_;
   std::ofstream out_;
+  std::vector<char> bytes_;
 };
 
 class BinaryReader {
  public:
-  explicit BinaryReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
-    if (!in_) throw SimulationError(path + ": cannot open checkpoint");
+  explicit BinaryReader(const std::string& path) : path_(path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SimulationError(path + ": cannot open checkpoint");
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    in.seekg(0, std::ios::beg);
+    if (size < 0) throw SimulationError(path + ": cannot read checkpoint");
+    bytes_.resize(static_cast<std::size_t>(size));
+    if (!in.read(bytes_.data(), size)) throw SimulationError(path + ": cannot read checkpoint");
   }
+  /// From memory (tests, fuzzing): `source` names it in messages.
+  BinaryReader(std::vector<char> bytes, std::string source) : path_(std::move(source)), bytes_(std::move(bytes)) {}
+
   template <class T> void value(T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    in_.read(reinterpret_cast<char*>(&v), sizeof v);
-    check();
+    take(&v, sizeof v);
   }
   template <class V> void array(V& v) {
     uint64_t n = 0;
     value(n);
-    if (n > (uint64_t{1} << 40)) throw SimulationError(path_ + ": corrupt checkpoint (absurd array size)");
+    if (n > (bytes_.size() - at_) / sizeof(v[0]))
+      throw SimulationError(path_ + ": checkpoint is truncated or corrupt (an array of " + std::to_string(n) +
+                            " elements, " + std::to_string(bytes_.size() - at_) + " bytes left)");
     v.resize(static_cast<std::size_t>(n));
-    in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(v[0])));
-    check();
+    take(v.data(), static_cast<std::size_t>(n) * sizeof(v[0]));
   }
+  /// The last 8 bytes are the checksum of all before them.
+  void verify_checksum() const {
+    uint64_t stored = 0;
+    if (bytes_.size() < sizeof stored) throw SimulationError(path_ + ": checkpoint is truncated");
+    const std::size_t body = bytes_.size() - sizeof stored;
+    std::memcpy(&stored, bytes_.data() + body, sizeof stored);
+    if (stored != checkpoint_checksum(bytes_.data(), body))
+      throw SimulationError(path_ + ": checkpoint is corrupt (checksum mismatch): resume from another one or rerun");
+  }
+  /// Everything but the checksum has been read.
+  void expect_end() const {
+    if (bytes_.size() - at_ != sizeof(uint64_t))
+      throw SimulationError(path_ + ": checkpoint is corrupt (" + std::to_string(bytes_.size() - at_) +
+                            " bytes where the 8-byte checksum should end it)");
+  }
+  const std::string& source() const { return path_; }
 
  private:
-  void check() {
-    if (!in_) throw SimulationError(path_ + ": checkpoint is truncated or corrupt");
+  void take(void* p, std::size_t n) {
+    if (n > bytes_.size() - at_) throw SimulationError(path_ + ": checkpoint is truncated or corrupt");
+    if (n) std::memcpy(p, bytes_.data() + at_, n);
+    at_ += n;
   }
   std::string path_;
-  std::ifstream in_;
+  std::vector<char> bytes_;
+  std::size_t at_ = 0;
 };
 
 }  // namespace dilatant

@@ -26,7 +26,8 @@ class NeighborList {
 
   /// Checkpointing: the list, its build positions and its build count, exactly.
   void save(BinaryWriter& w) const;
-  void load(BinaryReader& r);
+  /// Checks every size and index against `particles` (a corrupt file is an error).
+  void load(BinaryReader& r, std::size_t particles);
 
   /// True when a particle in [begin, end) has moved more than skin/2 since the
   /// last build (or the list was never built for these particles).

@@ -78,7 +78,8 @@ class PairContacts {
 
   /// Checkpointing: all per-slot state, exactly.
   void save(BinaryWriter& w) const;
-  void load(BinaryReader& r);
+  /// Checks every array against `slots` and the sizes `s` gives them.
+  void load(BinaryReader& r, std::size_t slots, const ForceSettings& s);
 
   /// Adds to force/torque what particle n receives as j from pairs of earlier
   /// tasks of `plan`, in column order: one contiguous run, zero for pairs not

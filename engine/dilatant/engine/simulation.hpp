@@ -71,6 +71,8 @@ class Simulation {
   /// materials, settings and walls, and no particles. Running on from it gives the
   /// same bytes as a run that never stopped.
   void load_checkpoint(const std::string& path);
+  /// The same from a reader (tests, fuzzing); every size and index is checked.
+  void load_checkpoint(BinaryReader& r);
 
   /// Forces a neighbour rebuild (and a reorder when `reorder`) at the current state.
   void rebuild(bool reorder);
@@ -117,6 +119,7 @@ class Simulation {
   void translate_walls();
   /// Bins the particles in cells of at least one interaction range (2 r_max + skin).
   void bin_grid();
+  void check_cell_count() const;
   void check_health(const char* where);
   void update_index_of_id();
   void update_kick_factors();

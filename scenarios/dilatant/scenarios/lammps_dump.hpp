@@ -3,6 +3,7 @@
 // state in both codes. Columns are found by name from the `ITEM: ATOMS` header.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,11 @@
 #include "dilatant/engine/simulation.hpp"
 
 namespace dilatant {
+
+/// Bounds of what the readers accept: the neighbour list indexes particles with
+/// 32-bit integers, and every type is a material (box.import_free_type's range).
+constexpr double max_dump_atoms = 2147483647.0;
+constexpr double max_dump_types = 1000.0;
 
 struct DumpParticle {
   ParticleInit particle;  // group and material are left for the caller to set from `type`
@@ -27,6 +33,10 @@ struct DumpFrame {
 /// Reads the first frame of a dump file. Throws SimulationError naming the file and
 /// line on anything it cannot understand (required: id, x y z and radius or diameter).
 DumpFrame read_dump(const std::string& path);
+
+/// Throws SimulationError when the ids (id -> line) are too sparse for the particle
+/// index of Simulation (largest id >= 64 x atoms + 1024), naming the line.
+void check_id_density(const std::string& path, const DumpFrame& frame, const std::map<int64_t, std::size_t>& line_of);
 
 /// Writes one frame, columns `id type radius mass x y z vx vy vz omegax omegay omegaz`
 /// at full precision (%.17g), sorted by id.

@@ -31,6 +31,12 @@ class Scenario {
   /// Checks that need the derived parameters (e.g. geometry that cannot hold the
   /// particles); throws ConfigError. Runs before any output is written.
   virtual void check(const Config&, const RunParameters&) const {}
+  /// Checks what the run will write (e.g. a directory to export into), once the
+  /// output directory exists and before the run starts; throws ConfigError.
+  virtual void check_output(const Config&, const std::string& /*out_dir*/) const {}
+  /// The file a new run's particles come from (an import), to name in messages about
+  /// them; empty when they are generated.
+  virtual std::string input_source(const Config&) const { return {}; }
   /// Builds the initial state (packing, walls) of a new run.
   virtual ScenarioSetup build(const Config& config, const RunParameters& run) = 0;
   /// Called once the Simulation holds its particles (new run or checkpoint).

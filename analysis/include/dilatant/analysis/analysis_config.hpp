@@ -50,4 +50,8 @@ void load_toml_config(const std::string& path, AnalysisConfig& config);
 
 ContactWeight parse_contact_weight(const std::string& text);
 
+// Every count and number in its allowed range before anything is allocated; throws
+// std::invalid_argument naming the option (flag and TOML key), the value and the range.
+void validate(const AnalysisConfig& config);
+
 }  // namespace dilatant::analysis
