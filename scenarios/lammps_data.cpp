@@ -64,6 +64,10 @@ std::string join(const std::vector<std::string>& t) {
 DumpFrame read_data_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SimulationError(path + ": cannot open data file");
+  return read_data_file(in, path);
+}
+
+DumpFrame read_data_file(std::istream& in, const std::string& path) {
   constexpr double pi = 3.14159265358979323846;  // MY_PI of LAMMPS
   DumpFrame frame;
   std::string text;

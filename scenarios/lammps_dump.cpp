@@ -56,6 +56,10 @@ void check_id_density(const std::string& path, const DumpFrame& frame, const std
 DumpFrame read_dump(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SimulationError(path + ": cannot open dump file");
+  return read_dump(in, path);
+}
+
+DumpFrame read_dump(std::istream& in, const std::string& path) {
   DumpFrame frame;
   std::string text;
   std::size_t line = 0, natoms = 0;

@@ -1,11 +1,13 @@
 # Scenario layer: config validation (in process) and the executables end to end.
 include(GoogleTest)
 set(scenario_executables dilatant-shear-cell dilatant-shear-cell-gravity dilatant-chute dilatant-hopper dilatant-box)
-add_executable(scenario_tests config_test.cpp executables_test.cpp restart_test.cpp lammps_data_test.cpp)
+add_executable(scenario_tests config_test.cpp executables_test.cpp restart_test.cpp lammps_data_test.cpp
+  disk_full_test.cpp malformed_input_test.cpp resume_safety_test.cpp)
 target_link_libraries(scenario_tests PRIVATE dilatant_scenario_runner GTest::gtest_main dilatant_warnings)
 target_include_directories(scenario_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-add_dependencies(scenario_tests ${scenario_executables})
+add_dependencies(scenario_tests ${scenario_executables} dilatant-analyze)
 target_compile_definitions(scenario_tests PRIVATE
   DILATANT_BIN_DIR="$<TARGET_FILE_DIR:dilatant-shear-cell>"
+  DILATANT_ANALYZE="$<TARGET_FILE:dilatant-analyze>"
   DILATANT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)

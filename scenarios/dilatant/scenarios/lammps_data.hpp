@@ -15,6 +15,7 @@
 // evaluated as LIGGGHTS does (bit-identical masses). Image flags are read and ignored
 // (positions are taken as given). A data file does not say which axes are periodic
 // (that is the input script's `boundary`): the caller decides.
+#include <istream>
 #include <string>
 
 #include "dilatant/scenarios/lammps_dump.hpp"
@@ -25,6 +26,8 @@ namespace dilatant {
 /// periodicity left to the caller; velocities 0 without a Velocities section).
 /// Throws SimulationError naming the file and line on anything it cannot understand.
 DumpFrame read_data_file(const std::string& path);
+/// The same from a stream; `path` names it in messages.
+DumpFrame read_data_file(std::istream& in, const std::string& path);
 
 
 }  // namespace dilatant

@@ -3,6 +3,7 @@
 // state in both codes. Columns are found by name from the `ITEM: ATOMS` header.
 #include <cstdint>
 #include <functional>
+#include <istream>
 #include <map>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ struct DumpFrame {
 /// Reads the first frame of a dump file. Throws SimulationError naming the file and
 /// line on anything it cannot understand (required: id, x y z and radius or diameter).
 DumpFrame read_dump(const std::string& path);
+/// The same from a stream; `path` names it in messages.
+DumpFrame read_dump(std::istream& in, const std::string& path);
 
 /// Throws SimulationError when the ids (id -> line) are too sparse for the particle
 /// index of Simulation (largest id >= 64 x atoms + 1024), naming the line.
