@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libxsimd-dev libtbb-dev libhdf5-dev
   libbenchmark-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev
   python3-matplotlib python3-h5py python3-numpy
+  clang-14 libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer, ASan, UBSan
 )
 
 missing=()
