@@ -329,9 +329,8 @@ void Config::load_text(const std::string& text, const std::string& source) {
 
 void Config::load_file(const std::string& path) {
   std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error))
-    throw ConfigError(path + (std::filesystem::exists(path, error) ? ": not a regular file (a directory?)" : ": no such file") +
-                      "; --config takes a TOML file");
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
+    throw ConfigError(path + ": not a regular file (a directory?); --config takes a TOML file");
   FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw ConfigError(path + ": cannot open config file");
   std::string text;

@@ -22,10 +22,15 @@ double number(const std::string& path, std::size_t line, const std::string& text
   try {
     std::size_t used = 0;
     const double v = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
+    if (used == text.size()) {
+      if (!std::isfinite(v)) fail(path, line, std::string(what) + " '" + text + "' is not a finite number");
+      return v;
+    }
+  } catch (const std::out_of_range&) {
+    fail(path, line, std::string(what) + " '" + text + "' is not a finite number");
+  } catch (const std::invalid_argument&) {
   }
-  fail(path, line, std::string(what) + " '" + text + "' is not a finite number");
+  fail(path, line, std::string(what) + " '" + text + "' is not a number");
 }
 
 long long integer(const std::string& path, std::size_t line, const std::string& text, const char* what) {

@@ -21,10 +21,15 @@ double number(const std::string& path, std::size_t line, const std::string& text
   try {
     std::size_t used = 0;
     const double v = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
+    if (used == text.size()) {
+      if (!std::isfinite(v)) fail(path, line, "'" + text + "' is not a finite number");
+      return v;
+    }
+  } catch (const std::out_of_range&) {
+    fail(path, line, "'" + text + "' is not a finite number");
+  } catch (const std::invalid_argument&) {
   }
-  fail(path, line, "'" + text + "' is not a finite number");
+  fail(path, line, "'" + text + "' is not a number");
 }
 
 // A whole number in [lo, hi], written as an integer or as a float with no fraction
@@ -114,7 +119,8 @@ DumpFrame read_dump(std::istream& in, const std::string& path) {
         if (v.size() < col.size()) fail(path, line, "row has " + std::to_string(v.size()) + " of " +
                                                         std::to_string(col.size()) + " columns");
         DumpParticle d;
-        d.particle.id = whole(path, line, v[col["id"]], "atom id", 1, 9007199254740992.0);
+        // From 0: LAMMPS numbers from 1, dilatant's own exports from 0.
+        d.particle.id = whole(path, line, v[col["id"]], "atom id", 0, 9007199254740992.0);
         if (!first_line.emplace(d.particle.id, line).second)
           fail(path, line, "atom id " + v[col["id"]] + " appears twice (first on line " +
                                std::to_string(first_line[d.particle.id]) + ")");

@@ -72,8 +72,9 @@ TEST(MalformedInput, HugeSparseOrNonIntegerIds) {
                  {"in.dump:11: atom id 1000000000000000 is too sparse for 2 atoms", "below 64 x atoms + 1024 = 1152"});
   expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n2147483648 1 0.0004")), {"too sparse"});
   expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n1e30 1 0.0004")),
-                 {"in.dump:11: atom id '1e30' must be a whole number from 1 to"});
-  expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n-2 1 0.0004")), {"in.dump:11: atom id '-2'"});
+                 {"in.dump:11: atom id '1e30' must be a whole number from 0 to"});
+  expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n-2 1 0.0004")),
+                 {"in.dump:11: atom id '-2' must be a whole number from 0 to"});
   expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n1 1 0.0004")),
                  {"in.dump:11: atom id 1 appears twice (first on line 10)"});
   expect_refused(box_with_data(dir, edited(good_data, "\n2 1 0.0008", "\n100000000 1 0.0008")),
