@@ -1,0 +1,143 @@
+// Set-up checks and checkpoint validation (issue 15): an empty particle set, ids far
+// sparser than the particles, a box far larger than its particles need and a
+// non-finite radius are errors, not crashes or absurd allocations; a checkpoint with
+// flipped bytes, cut short or with an absurd array size is refused before anything
+// is allocated, and a valid one loads to the same state.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "dilatant/engine/binary_stream.hpp"
+#include "dilatant/engine/error.hpp"
+#include "physics_support.hpp"
+
+namespace {
+
+using dilatant::Simulation;
+using dilatant::SimulationError;
+
+dilatant::Domain box(double side) {
+  dilatant::Domain d;
+  d.lo = {0, 0, 0};
+  d.hi = {side, side, side};
+  d.periodic = {true, true, true};
+  return d;
+}
+
+std::string setup_error(Simulation& sim) {
+  try {
+    sim.setup();
+  } catch (const SimulationError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SetupChecks, EmptyParticleSet) {
+  Simulation sim(box(0.01), {dtest::table1()}, dtest::table1_settings());
+  EXPECT_EQ(setup_error(sim), "no particles to simulate");
+}
+
+TEST(SetupChecks, SparseIdsAreRefusedBeforeTheIndexIsSized) {
+  Simulation sim(box(0.01), {dtest::table1()}, dtest::table1_settings());
+  sim.add_particle({1, {0.003, 0.005, 0.005}, {0, 0, 0}, {0, 0, 0}, 4e-4});
+  sim.add_particle({1000000000000000, {0.007, 0.005, 0.005}, {0, 0, 0}, {0, 0, 0}, 4e-4});
+  EXPECT_NE(setup_error(sim).find("particle ids are too sparse: the largest is 1000000000000000 for 2 particles"),
+            std::string::npos);
+}
+
+TEST(SetupChecks, BoxFarLargerThanItsParticlesNeed) {
+  Simulation sim(box(1.0), {dtest::table1()}, dtest::table1_settings());  // 1 m for 0.8 mm grains: 1e9 cells
+  sim.add_particle({1, {0.5, 0.5, 0.5}, {0, 0, 0}, {0, 0, 0}, 4e-4});
+  EXPECT_NE(setup_error(sim).find("the box is far larger than its particles need"), std::string::npos);
+}
+
+TEST(SetupChecks, NonFiniteRadius) {
+  Simulation sim(box(0.01), {dtest::table1()}, dtest::table1_settings());
+  EXPECT_THROW(sim.add_particle({1, {0.005, 0.005, 0.005}, {0, 0, 0}, {0, 0, 0}, std::numeric_limits<double>::infinity()}),
+               SimulationError);
+  EXPECT_THROW(sim.add_particle({1, {0.005, 0.005, 0.005}, {0, 0, 0}, {0, 0, 0}, std::numeric_limits<double>::quiet_NaN()}),
+               SimulationError);
+}
+
+class CheckpointValidation : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Simulation sim(box(0.004), {dtest::table1()}, dtest::table1_settings());
+    for (int k = 0; k < 8; ++k)
+      sim.add_particle({k, {0.0005 + 0.0009 * (k % 4), 0.001 + 0.002 * (k / 4), 0.002}, {0.01 * k, 0, 0}, {0, 0, 0}, 4e-4});
+    sim.run(50);
+    sim.save_checkpoint(path);
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string all = text.str();
+    bytes.assign(all.begin(), all.end());
+    step = sim.step();
+  }
+  void TearDown() override { std::filesystem::remove(path); }
+
+  // Loads `b` (its checksum recomputed when asked) into a fresh simulation.
+  std::string load_error(std::vector<char> b, bool fix_checksum) {
+    if (fix_checksum) {
+      const uint64_t sum = dilatant::checkpoint_checksum(b.data(), b.size() - 8);
+      std::memcpy(b.data() + b.size() - 8, &sum, 8);
+    }
+    Simulation sim(box(0.004), {dtest::table1()}, dtest::table1_settings());
+    dilatant::BinaryReader r(std::move(b), "test.engine");
+    try {
+      sim.load_checkpoint(r);
+    } catch (const SimulationError& e) {
+      return e.what();
+    }
+    EXPECT_EQ(sim.step(), step);
+    return "";
+  }
+
+  std::string path = (std::filesystem::temp_directory_path() / ("dilatant_ckpt_" + std::to_string(::getpid()))).string();
+  std::vector<char> bytes;
+  int64_t step = 0;
+};
+
+TEST_F(CheckpointValidation, ValidCheckpointLoads) { EXPECT_EQ(load_error(bytes, false), ""); }
+
+TEST_F(CheckpointValidation, FlippedBytesFailTheChecksum) {
+  for (std::size_t at : {std::size_t{13}, bytes.size() / 2, bytes.size() - 9}) {
+    std::vector<char> b = bytes;
+    b[at] = static_cast<char>(b[at] ^ 1);
+    EXPECT_EQ(load_error(b, false), "test.engine: checkpoint is corrupt (checksum mismatch): resume from another one or rerun");
+  }
+}
+
+TEST_F(CheckpointValidation, AbsurdArraySizeIsRefusedBeforeAllocating) {
+  // The first array (the particle ids) follows magic, version, step, time and the wall count.
+  std::vector<char> b = bytes;
+  const uint64_t absurd = uint64_t{1} << 50;
+  std::memcpy(b.data() + 8 + 4 + 8 + 8 + 8, &absurd, 8);
+  EXPECT_NE(load_error(b, true).find("an array of 1125899906842624 elements"), std::string::npos);
+}
+
+TEST_F(CheckpointValidation, InconsistentStateWithAValidChecksumIsRefused) {
+  // Eight particles' ids become seven: the store's fields no longer have one length.
+  std::vector<char> b(bytes.begin(), bytes.begin() + 36);
+  const uint64_t seven = 7;
+  b.insert(b.end(), reinterpret_cast<const char*>(&seven), reinterpret_cast<const char*>(&seven) + 8);
+  b.insert(b.end(), bytes.begin() + 44, bytes.begin() + 44 + 7 * 8);
+  b.insert(b.end(), bytes.begin() + 44 + 8 * 8, bytes.end());
+  EXPECT_NE(load_error(b, true).find("corrupt checkpoint (particle fields of unequal length"), std::string::npos);
+}
+
+TEST_F(CheckpointValidation, TruncatedCheckpoint) {
+  std::vector<char> b(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(bytes.size() / 2));
+  EXPECT_NE(load_error(b, true).find("truncated or corrupt"), std::string::npos);
+}
+
+}  // namespace
