@@ -43,7 +43,8 @@ void ParticleStore::load(BinaryReader& r) {
   for_each_field([&](const auto& v) { consistent = consistent && v.size() == id.size(); });
   for (std::size_t n = 0; consistent && n < id.size(); ++n)
     consistent = radius[n] > 0 && std::isfinite(radius[n]) && mass[n] > 0 && std::isfinite(mass[n]) &&
-                 (group[n] == Group::free || group[n] == Group::kinematic);
+                 inertia[n] >= 0 && std::isfinite(inertia[n]) && std::isfinite(x[n]) && std::isfinite(y[n]) &&
+                 std::isfinite(z[n]) && (group[n] == Group::free || group[n] == Group::kinematic);
   if (!consistent)
     throw SimulationError(r.source() + ": corrupt checkpoint (particle fields of unequal length or radii, masses, "
                                        "groups out of range)");

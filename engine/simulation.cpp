@@ -105,6 +105,7 @@ void Simulation::setup() {
   if (set_up_) return;
   if (store_.size() == 0) throw SimulationError("no particles to simulate");
   update_index_of_id();
+  check_positions_near_domain("");
   check_cell_count();
   rebuild(true);
   compute_forces(ForcePass::setup);  // also reports overlaps beyond the sane fraction
@@ -144,6 +145,19 @@ void Simulation::rebuild(bool reorder) {
   else
     pairs_.adopt(neighbors_, store_, domain_.minimum_image(), settings_, carried, index_of_id_, scheduler_);
   wall_contacts_.build(walls_, store_, grid_, settings_.skin, reorder ? &order : nullptr);
+}
+
+void Simulation::check_positions_near_domain(const std::string& context) const {
+  // Within a box length of the domain (a periodic position drifts out by at most
+  // skin/2 before it is wrapped), so that wrapping and binning them is well defined.
+  for (std::size_t k = 0; k < store_.size(); ++k) {
+    const double c[3] = {store_.x[k], store_.y[k], store_.z[k]};
+    for (int a = 0; a < 3; ++a)
+      if (!(c[a] >= domain_.lo_of(a) - domain_.length(a) && c[a] <= domain_.lo_of(a) + 2 * domain_.length(a)))
+        throw SimulationError(context + "particle id " + std::to_string(store_.id[k]) + " at " +
+                              vec_text({c[0], c[1], c[2]}) + " is far outside the domain " + vec_text(domain_.lo) +
+                              " to " + vec_text(domain_.hi));
+  }
 }
 
 void Simulation::check_cell_count() const {
@@ -427,6 +441,8 @@ void Simulation::load_checkpoint(BinaryReader& r) {
     if (store_.material[k] < 0 || static_cast<std::size_t>(store_.material[k]) >= materials_.size())
       throw SimulationError(path + ": corrupt checkpoint (particle " + std::to_string(k) + " has material " +
                             std::to_string(store_.material[k]) + " of " + std::to_string(materials_.size()) + ")");
+  check_positions_near_domain(path + ": corrupt checkpoint: ");
+  check_cell_count();
   neighbors_.load(r, n);
   force_tasks_.build(neighbors_, scheduler_);
   pairs_.load(r, neighbors_.pair_count(), settings_);

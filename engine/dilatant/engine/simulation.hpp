@@ -120,6 +120,7 @@ class Simulation {
   /// Bins the particles in cells of at least one interaction range (2 r_max + skin).
   void bin_grid();
   void check_cell_count() const;
+  void check_positions_near_domain(const std::string& context) const;
   void check_health(const char* where);
   void update_index_of_id();
   void update_kick_factors();
