@@ -17,12 +17,13 @@ if ! command -v clang++-14 > /dev/null; then
   echo "fuzz.sh: clang++-14 not found; fuzzing skipped" >&2
   exit 0
 fi
+mkdir -p "$build"
 sanitize="-fsanitize=address,undefined -fsanitize=fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 \
   -DCMAKE_CXX_COMPILER=clang++-14 -DDILATANT_BUILD_TESTS=OFF -DDILATANT_BUILD_BENCH=OFF \
   -DDILATANT_BUILD_FUZZERS=ON -DDILATANT_SIMD=scalar \
-  -DCMAKE_C_FLAGS="$sanitize" -DCMAKE_CXX_FLAGS="$sanitize" > "$build.configure.log" 2>&1 ||
-  { cat "$build.configure.log" >&2; exit 1; }
+  -DCMAKE_C_FLAGS="$sanitize" -DCMAKE_CXX_FLAGS="$sanitize" > "$build/configure.log" 2>&1 ||
+  { cat "$build/configure.log" >&2; exit 1; }
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 mkdir -p "$build/artifacts"
 for t in "${targets[@]}"; do
