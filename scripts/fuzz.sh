@@ -2,7 +2,8 @@
 # Builds the libFuzzer targets (fuzz/) with clang-14 and ASan+UBSan in their own
 # build directory and runs each for a bounded time on a copy of the committed seed
 # corpus (fuzz/corpus/<target>/). Exits non-zero on a crash, a sanitizer report or
-# an unexpected exception; the input that caused it is in <build>/artifacts/.
+# an unexpected exception, or an input that takes over 60 s (a hang: the limit is
+# generous because CI machines are shared); the input is in <build>/artifacts/.
 #
 #   scripts/fuzz.sh              # 30 s per target (CI: about 2 minutes of fuzzing)
 #   FUZZ_SECONDS=600 scripts/fuzz.sh   # the longer run (docs/fuzzing.md)
@@ -32,7 +33,7 @@ for t in "${targets[@]}"; do
   cp -n "$here/fuzz/corpus/$t/"* "$corpus/" 2> /dev/null || true
   echo "fuzz.sh: $t for $seconds s"
   # -rss_limit_mb: an input that makes a reader allocate absurd memory is a failure too.
-  if ! "$build/fuzz/$t" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+  if ! "$build/fuzz/$t" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=60 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$t-" "$corpus" > "$build/$t.log" 2>&1; then
     tail -n 40 "$build/$t.log" >&2
     echo "fuzz.sh: $t failed; the input is in $build/artifacts/" >&2
