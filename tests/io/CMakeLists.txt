@@ -1,5 +1,6 @@
 include(GoogleTest)
-add_executable(dilatant_io_tests frame_roundtrip_test.cpp frame_errors_test.cpp h5py_compat_test.cpp)
+add_executable(dilatant_io_tests frame_roundtrip_test.cpp frame_errors_test.cpp h5py_compat_test.cpp
+  frame_space_test.cpp)
 target_link_libraries(dilatant_io_tests PRIVATE dilatant_io GTest::gtest_main dilatant_warnings)
 if(TARGET hdf5::hdf5)
   target_link_libraries(dilatant_io_tests PRIVATE hdf5::hdf5)
