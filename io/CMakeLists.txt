@@ -4,6 +4,7 @@ add_library(dilatant_io STATIC
   src/metadata_io.cpp
   src/frame_index.cpp
   src/viewer_datasets.cpp
+  src/space_reservation.cpp
   src/xdmf_sidecar.cpp
   src/frame_writer.cpp
   src/frame_reader.cpp)

@@ -22,8 +22,13 @@ double number(const std::string& path, std::size_t line, const std::string& text
   try {
     std::size_t used = 0;
     const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
+    if (used == text.size()) {
+      if (!std::isfinite(v)) fail(path, line, std::string(what) + " '" + text + "' is not a finite number");
+      return v;
+    }
+  } catch (const std::out_of_range&) {
+    fail(path, line, std::string(what) + " '" + text + "' is not a finite number");
+  } catch (const std::invalid_argument&) {
   }
   fail(path, line, std::string(what) + " '" + text + "' is not a number");
 }
@@ -64,6 +69,10 @@ std::string join(const std::vector<std::string>& t) {
 DumpFrame read_data_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SimulationError(path + ": cannot open data file");
+  return read_data_file(in, path);
+}
+
+DumpFrame read_data_file(std::istream& in, const std::string& path) {
   constexpr double pi = 3.14159265358979323846;  // MY_PI of LAMMPS
   DumpFrame frame;
   std::string text;
@@ -75,6 +84,7 @@ DumpFrame read_data_file(const std::string& path) {
   bool bounds[3] = {false, false, false};
   bool have_atoms = false, have_velocities = false;
   std::map<int64_t, std::size_t> index;  // id -> position in frame.particles
+  std::map<int64_t, std::size_t> line_of;  // id -> line
   struct Velocity {
     std::size_t line;
     Vec3d v, w;
@@ -131,6 +141,7 @@ DumpFrame read_data_file(const std::string& path) {
           for (std::size_t k = 7; k < r.size(); ++k) integer(path, line, r[k], "image flag");
           if (!index.emplace(d.particle.id, frame.particles.size()).second)
             fail(path, line, "atom id " + r[0] + " appears twice");
+          line_of[d.particle.id] = line;
           frame.particles.push_back(d);
         }
         have_atoms = true;
@@ -158,10 +169,13 @@ DumpFrame read_data_file(const std::string& path) {
     // Header lines.
     if (t.size() == 2 && t[1] == "atoms") {
       natoms = integer(path, line, t[0], "atom count");
-      if (natoms < 0) fail(path, line, "atom count " + t[0] + " must not be negative");
+      if (natoms < 1 || natoms > static_cast<long long>(max_dump_atoms))
+        fail(path, line, "atom count " + t[0] + " must be from 1 to " + std::to_string(static_cast<long long>(max_dump_atoms)));
     } else if (t.size() == 3 && t[1] == "atom" && t[2] == "types") {
       ntypes = integer(path, line, t[0], "atom type count");
-      if (ntypes < 1) fail(path, line, "atom type count " + t[0] + " must be at least 1");
+      if (ntypes < 1 || ntypes > static_cast<long long>(max_dump_types))
+        fail(path, line, "atom type count " + t[0] + " must be from 1 to " +
+                             std::to_string(static_cast<long long>(max_dump_types)) + " (one material each)");
     } else if (t.size() == 4 && t[2].size() == 3 && t[2].substr(1) == "lo" && t[3] == t[2].substr(0, 1) + "hi" &&
                (t[2][0] == 'x' || t[2][0] == 'y' || t[2][0] == 'z')) {
       const int a = t[2][0] - 'x';
@@ -181,6 +195,7 @@ DumpFrame read_data_file(const std::string& path) {
     }
   }
   if (!have_atoms) throw SimulationError(path + ": no 'Atoms' section found");
+  check_id_density(path, frame, line_of);
   for (const auto& [id, v] : velocities) {
     const auto it = index.find(id);
     if (it == index.end())

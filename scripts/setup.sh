@@ -10,6 +10,7 @@ packages=(
   liggghts
   python3-matplotlib python3-h5py python3-numpy
   snakemake
+  clang-14 libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer, ASan, UBSan
 )
 
 missing=()

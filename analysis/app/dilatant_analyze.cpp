@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 #include <cstdio>
+#include <new>
 #include <iostream>
 #include <sstream>
 
@@ -124,6 +125,7 @@ int main(int argc, char** argv) {
     }
     if (app.count("--python")) config.python = python;
     if (app.count("--plot-script")) config.plot_script = plot_script;
+    validate(config);
 
     const auto start = std::chrono::steady_clock::now();
     tbb::task_arena arena(config.threads > 0 ? config.threads : tbb::task_arena::automatic);
@@ -143,6 +145,9 @@ int main(int argc, char** argv) {
         return 2;
       }
     }
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "dilatant-analyze: out of memory (the frames or options ask for more than this machine has)\n");
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dilatant-analyze: %s\n", e.what());
     return 1;
