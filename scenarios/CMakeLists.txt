@@ -17,6 +17,7 @@ add_library(dilatant_scenario_runner STATIC
   frame_capture.cpp
   series_file.cpp
   progress.cpp
+  bed_file.cpp
   runner.cpp
   particle_wall_cell.cpp
   hopper.cpp

@@ -48,6 +48,9 @@ class Hopper : public Scenario {
     c.add_real("hopper.fall_above", 0.02, "m", "free-fall space above the walls", Range::non_negative());
     c.add_real("hopper.settle_gravity", 50.0, "m/s^2", "gravity that settles the fill with the outlet closed",
                Range::positive());
+    c.add_real("hopper.settle_max_time", 0.5, "s",
+               "limit on the simulated time of the filling (a longer one is an error: the fill is not at rest)",
+               Range::positive());
     c.add_real3("hopper.gravity", {0, 0, -9.81}, "m/s^2", "gravity during the discharge");
     c.add_text("hopper.import", "",
                "LIGGGHTS/LAMMPS dump to start from instead of filling (every particle free; the box and walls "
@@ -119,13 +122,27 @@ class Hopper : public Scenario {
     return out;
   }
 
+  // The bed is the settled fill with the outlet closed; an imported state has none.
+  std::vector<std::string> bed_keys(const Config& c) const override {
+    if (!c.text("hopper.import").empty() || !c.text("hopper.import_data").empty()) return {};
+    return common_bed_keys(c, "hopper",
+                           {"hopper.settle_max_time", "hopper.gravity", "hopper.import", "hopper.import_data",
+                            "hopper.fall_below", "hopper.fall_above"});
+  }
+
   ScenarioSetup build(const Config& c, const RunParameters& run) override {
     if (!c.text("hopper.import").empty() || !c.text("hopper.import_data").empty()) return imported(c, run);
+    return from_bed(prepare(c, run), c, run);
+  }
+
+  Bed prepare(const Config& c, const RunParameters& run) override {
     const HopperShape h = shape(c);
     const double dmax = run.diameter_max;
     // Random insertion into a wedge jams near a volume fraction of 0.25: insert into
-    // a taller wedge at 0.18, settle with the outlet closed, then open it.
-    const double insert_height = h.fill_height(solid_volume(run) / 0.18);
+    // a taller wedge at 0.18, carry it down to 0.5 (compaction velocities, below jamming),
+    // settle with the outlet closed, then open it.
+    const double insert_fraction = 0.18, compact_fraction = 0.5, compaction_time = 0.03;
+    const double insert_height = h.fill_height(solid_volume(run) / insert_fraction);
     const double settle_height = std::max(insert_height, h.wall_height) + 2 * dmax;
     const double x_half = h.half_width(settle_height) + 2 * dmax;
 
@@ -140,8 +157,15 @@ class Hopper : public Scenario {
     ins.seed = run.seed;
     const double cos_angle = 1 / std::sqrt(1 + h.tan_angle * h.tan_angle);
     ins.accept = [&](const Vec3d& x, double r) { return std::abs(x.x) <= h.half_width(x.z) - r / cos_angle; };
-    const auto inserted =
-        insert_random({{-x_half, 0, 0}, {x_half, h.depth, insert_height}}, settle_box, ins);
+    auto inserted = insert_random({{-x_half, 0, 0}, {x_half, h.depth, insert_height}}, settle_box, ins);
+    // Each height z maps to the height z' below which the wedge holds the same solid
+    // at compact_fraction (a uniform compaction), and x scales with the wedge's width.
+    const double ratio = insert_fraction / compact_fraction;
+    set_compaction_velocities(inserted, compaction_time, [&](const Vec3d& x) {
+      const double z = std::max(0.0, x.z);
+      const double z_to = h.fill_height(ratio * (h.outlet * z + h.tan_angle * z * z) * h.depth);
+      return Vec3d{x.x * h.half_width(z_to) / h.half_width(z), x.y, z_to};
+    });
 
     SimulationSettings s = run.settings;
     const double g = c.real("hopper.settle_gravity");
@@ -150,19 +174,35 @@ class Hopper : public Scenario {
     for (const ParticleInit& p : inserted) sim.add_particle(p);
     for (const Wall& w : h.walls(settle_height)) sim.add_wall(w);
     sim.add_wall(Wall::plane({0, 0, 0}, {0, 0, 1}));  // closes the outlet while settling
-    settle(sim, g, run.mean_diameter, run.material.density * solid_volume(run) / static_cast<double>(run.count),
-           1000000);
+    const double mean_mass = run.material.density * solid_volume(run) / static_cast<double>(run.count);
+    run_compaction(sim, compaction_time, mean_mass, report_);
+    SettleSpec settle_spec;
+    settle_spec.phase = "filling";
+    settle_spec.gravity = g;
+    settle_spec.mean_diameter = run.mean_diameter;
+    settle_spec.mean_mass = mean_mass;
+    settle_spec.max_time = c.real("hopper.settle_max_time");
+    settle_spec.limit_key = "hopper.settle_max_time";
+    settle_spec.report = report_;
+    settle(sim, settle_spec);
 
-    ScenarioSetup out;
-    out.particles = snapshot(sim);
+    Bed bed;
+    bed.domain = settle_box;
+    bed.particles = snapshot(sim);
     double top = 0;
-    for (ParticleInit& p : out.particles) {
+    for (ParticleInit& p : bed.particles) {
       p.velocity = p.angular_velocity = {0, 0, 0};
       top = std::max(top, p.position.z + p.radius);
     }
     if (top > h.wall_height)
       throw SimulationError("hopper: the settled fill reaches " + millimetres(top) + ", above hopper.wall_height = " +
                             millimetres(h.wall_height));
+    return bed;
+  }
+
+  ScenarioSetup from_bed(const Bed& bed, const Config& c, const RunParameters& run) override {
+    ScenarioSetup out;
+    out.particles = bed.particles;
     run_box(c, run, out);
     return out;
   }

@@ -112,15 +112,67 @@ std::vector<ParticleInit> insert_random(const InsertionRegion& region, const Dom
   return out;
 }
 
-void settle(Simulation& sim, double g, double mean_diameter, double mean_mass, int64_t max_steps) {
-  const double v_settled = 0.01 * std::sqrt(g * mean_diameter);
-  const double n = static_cast<double>(sim.particles().size());
-  constexpr int64_t chunk = 1000, min_steps = 20000;
-  for (int64_t done = 0; done < max_steps; done += chunk) {
+double rms_speed(const Simulation& sim, double mean_mass) {
+  const ParticleStore& s = sim.particles();
+  double sum = 0, n = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.is_free(i)) sum += s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]), n += 1;
+  return n > 0 ? std::sqrt(sum / (mean_mass * n)) : 0.0;
+}
+
+double settle(Simulation& sim, const SettleSpec& spec) {
+  const double dt = sim.settings().timestep;
+  const double target = spec.rest_fraction * std::sqrt(spec.gravity * spec.mean_diameter);
+  const auto chunk = std::max<int64_t>(1, std::llround(spec.check_every / dt));
+  const double t0 = sim.time();
+  SettleStatus st;
+  st.phase = spec.phase;
+  st.max_time = spec.max_time;
+  st.target = target;
+  for (;;) {
     sim.run(chunk);
-    const double v_rms = std::sqrt(2 * sim.kinetic_energy() / (mean_mass * n));
-    if (done + chunk > min_steps && v_rms < v_settled) return;
+    st.time = sim.time() - t0;
+    st.rms_speed = rms_speed(sim, spec.mean_mass);
+    if (spec.report) spec.report(st);
+    if (st.time >= spec.min_time && st.rms_speed < target) return st.time;
+    if (st.time >= spec.max_time) {
+      std::ostringstream msg;
+      msg << spec.phase << ": the packing is not at rest after " << st.time << " s of simulated time (rms speed "
+          << st.rms_speed << " m/s, settled below " << target << " m/s)";
+      if (!spec.limit_key.empty()) msg << "; raise " << spec.limit_key << " = " << spec.max_time << " s to wait longer";
+      throw SimulationError(msg.str());
+    }
   }
+}
+
+void run_compaction(Simulation& sim, double duration, double mean_mass,
+                    const std::function<void(const SettleStatus&)>& report) {
+  const double dt = sim.settings().timestep;
+  const auto steps = std::max<int64_t>(1, std::llround(duration / dt));
+  const int64_t chunk = std::max<int64_t>(1, std::llround(2.5e-4 / dt));
+  SettleStatus st;
+  st.phase = "compacting";
+  st.max_time = duration;
+  for (int64_t done = 0; done < steps;) {
+    const int64_t n = std::min(chunk, steps - done);
+    sim.run(n);
+    done += n;
+    st.time = static_cast<double>(done) * dt;
+    st.rms_speed = rms_speed(sim, mean_mass);
+    if (report) report(st);
+  }
+  stop_free_particles(sim);
+}
+
+void stop_free_particles(Simulation& sim) {
+  ParticleStore& s = sim.particles();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.is_free(i)) s.vx[i] = s.vy[i] = s.vz[i] = s.wx[i] = s.wy[i] = s.wz[i] = 0;
+}
+
+void set_compaction_velocities(std::vector<ParticleInit>& particles, double duration,
+                               const std::function<Vec3d(const Vec3d&)>& target) {
+  for (ParticleInit& p : particles) p.velocity = (1.0 / duration) * (target(p.position) - p.position);
 }
 
 double solid_volume(const std::vector<ParticleInit>& particles) {

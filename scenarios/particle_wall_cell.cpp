@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "dilatant/scenarios/packing.hpp"
 #include "dilatant/scenarios/sheared_bed.hpp"
@@ -36,6 +37,9 @@ class ParticleWallCell : public Scenario {
     // the settling weight: settle under the chute's own 5 m/s^2, or the bed jams.
     c.add_real(p + "settle_gravity", kind_ == CellKind::chute ? 5.0 : 100.0, "m/s^2",
                "gravity along -z that settles the packing before the run", Range::positive());
+    c.add_real(p + "settle_max_time", kind_ == CellKind::chute ? 1.0 : 0.3, "s",
+               "limit on the simulated time of the settling (a longer one is an error: the bed is not at rest)",
+               Range::positive());
     const Real3 g = kind_ == CellKind::shear_cell ? Real3{0, 0, 0}
                     : kind_ == CellKind::chute    ? Real3{5.0, 0, 0}
                                                   : Real3{0, 0, -9.81};
@@ -89,7 +93,18 @@ class ParticleWallCell : public Scenario {
     }
   }
 
-  ScenarioSetup build(const Config& c, const RunParameters& run) override {
+  // The bed: the settled packing (and, for the chute, its prepared flow). The cells'
+  // bed does not depend on the wall speed, pressure or start profile, so runs that
+  // differ only in those share it.
+  std::vector<std::string> bed_keys(const Config& c) const override {
+    const std::string p = name() + ".";
+    if (kind_ == CellKind::chute) return common_bed_keys(c, name(), {p + "settle_max_time"});
+    return common_bed_keys(c, name(),
+                           {p + "settle_max_time", p + "gravity", p + "wall_pressure", p + "wall_velocity",
+                            p + "initial_velocity", p + "wall_mass", p + "wall_damping_time", p + "wall_thickness"});
+  }
+
+  ShearedBedSpec bed_spec(const Config& c, const RunParameters& run) const {
     const std::string p = name() + ".";
     ShearedBedSpec spec;
     spec.count = run.count;
@@ -99,6 +114,8 @@ class ParticleWallCell : public Scenario {
     spec.diameter_min = run.diameter_min;
     spec.diameter_max = run.diameter_max;
     spec.settle_gravity = c.real(p + "settle_gravity");
+    spec.settle_max_time = c.real(p + "settle_max_time");
+    spec.settle_limit_key = p + "settle_max_time";
     spec.wall_velocity = kind_ == CellKind::chute ? 0.0 : c.real(p + "wall_velocity");
     spec.wall_thickness = c.real(p + "wall_thickness");
     spec.linear_profile = kind_ != CellKind::chute && c.text(p + "initial_velocity") == "linear";
@@ -106,20 +123,45 @@ class ParticleWallCell : public Scenario {
     spec.threads = run.settings.threads;
     spec.timestep = run.settings.timestep;
     spec.material = run.material;
-    const ShearedBed bed = build_sheared_bed(spec);
+    spec.report = report_;
+    return spec;
+  }
 
+  Bed prepare(const Config& c, const RunParameters& run) override {
+    const ShearedBedSpec spec = bed_spec(c, run);
+    ShearedBed settled = settle_sheared_bed(spec);
+    if (kind_ != CellKind::chute) return {settled.domain, settled.particles};
+    // The chute's walls are frozen before its preparation, which is part of the bed.
+    ShearedBed bed = freeze_sheared_bed(settled, spec);
     ScenarioSetup s;
     s.domain = bed.domain;
-    // Head room for the floating top wall: the bed may dilate when sheared.
-    if (kind_ != CellKind::chute) s.domain.hi.z += std::max(0.5 * bed.top_z, 10 * run.diameter_max);
-    const Real3 g = c.real3(p + "gravity");
+    const Real3 g = c.real3("chute.gravity");
     s.gravity = {g[0], g[1], g[2]};
     s.particles = bed.particles;
+    for (ParticleInit& q : s.particles) q.velocity = {0, 0, 0};
+    if (c.real("chute.prepare_pressure_ratio") > 0 && c.real("chute.prepare_time") > 0)
+      prepare_chute(s, c.real("chute.prepare_pressure_ratio"), c.real("chute.prepare_time"), run, report_);
+    return {s.domain, s.particles};
+  }
+
+  ScenarioSetup from_bed(const Bed& prepared, const Config& c, const RunParameters& run) override {
+    const std::string p = name() + ".";
+    ScenarioSetup s;
+    const Real3 g = c.real3(p + "gravity");
+    s.gravity = {g[0], g[1], g[2]};
     if (kind_ == CellKind::chute) {
-      for (ParticleInit& q : s.particles) q.velocity = {0, 0, 0};
-      if (c.real(p + "prepare_pressure_ratio") > 0 && c.real(p + "prepare_time") > 0)
-        prepare_chute(s, c.real(p + "prepare_pressure_ratio"), c.real(p + "prepare_time"), run);
+      s.domain = prepared.domain;
+      s.particles = prepared.particles;
+      return s;
     }
+    ShearedBed settled;
+    settled.domain = prepared.domain;
+    settled.particles = prepared.particles;
+    const ShearedBed bed = freeze_sheared_bed(settled, bed_spec(c, run));
+    s.domain = bed.domain;
+    // Head room for the floating top wall: the bed may dilate when sheared.
+    s.domain.hi.z += std::max(0.5 * bed.top_z, 10 * run.diameter_max);
+    s.particles = bed.particles;
     return s;
   }
 
@@ -201,7 +243,8 @@ class ParticleWallCell : public Scenario {
   // The top layer is then frozen where it is (moving it to its mean height would
   // change contact overlaps of nanometres by its fluctuations of micrometres: a kick
   // that stops and reverses the flow); the free particles keep their velocities.
-  static void prepare_chute(ScenarioSetup& s, double ratio, double duration, const RunParameters& run) {
+  static void prepare_chute(ScenarioSetup& s, double ratio, double duration, const RunParameters& run,
+                            const std::function<void(const SettleStatus&)>& report) {
     double zmin = 1e308, zmax = -1e308;
     for (const ParticleInit& q : s.particles) zmin = std::min(zmin, q.position.z), zmax = std::max(zmax, q.position.z);
     const double mid = 0.5 * (zmin + zmax);
@@ -219,15 +262,24 @@ class ParticleWallCell : public Scenario {
     double mass = 0;
     for (int64_t id : top) mass += sim.particles().mass[sim.index_of(id)];
     const double area = d.length(0) * d.length(1), dt = settings.timestep, tau = 1e-3;
-    double free_mass = 0;
+    double free_mass = 0, free_count = 0;
     for (std::size_t i = 0; i < sim.particles().size(); ++i)
-      if (sim.particles().is_free(i)) free_mass += sim.particles().mass[i];
+      if (sim.particles().is_free(i)) free_mass += sim.particles().mass[i], free_count += 1;
     const double g_parallel = std::sqrt(s.gravity.x * s.gravity.x + s.gravity.y * s.gravity.y);
     const double pressure = ratio * free_mass * g_parallel / (2 * area);
     if (!(pressure > 0)) return;  // no gravity along the walls: nothing to flow, nothing to prepare
     const auto steps = static_cast<int64_t>(std::llround(duration / dt));
     double w = 0;
+    SettleStatus st;
+    st.phase = "flowing under the floating top wall";
+    st.max_time = duration;
+    const double mean_mass = free_mass / std::max(1.0, free_count);
     for (int64_t k = 0; k < steps; ++k) {
+      if (report && k % 250 == 0) {
+        st.time = static_cast<double>(k) * dt;
+        st.rms_speed = rms_speed(sim, mean_mass);
+        report(st);
+      }
       sim.run(1);
       const WallSums t = sums(sim, top);
       w += dt * ((t.fz - pressure * area) / mass - w / tau);

@@ -16,6 +16,7 @@
 #include "dilatant/io/frame_writer.hpp"
 #include "dilatant/io/io_error.hpp"
 #include "dilatant/kernels/simd.hpp"
+#include "dilatant/scenarios/bed_file.hpp"
 #include "dilatant/scenarios/frame_capture.hpp"
 #include "dilatant/scenarios/progress.hpp"
 #include "dilatant/scenarios/series_file.hpp"
@@ -34,11 +35,11 @@ extern "C" void request_stop(int sig) {
 }
 
 struct Options {
-  std::string config_file, out;
+  std::string config_file, out, bed;
   std::vector<std::string> sets;
   std::optional<int64_t> threads, seed, steps;
   std::optional<double> duration, frame_every;
-  bool quiet = false, resume = false, overwrite = false, print_config = false;
+  bool quiet = false, resume = false, overwrite = false, print_config = false, no_bed_cache = false;
 };
 
 struct Paths {
@@ -47,6 +48,7 @@ struct Paths {
   std::string frames() const { return file("frames.h5"); }
   std::string config() const { return file("config.toml"); }
   std::string series() const { return file("series.csv"); }
+  std::string bed() const { return file("bed.bin"); }
   std::string latest() const { return file("checkpoint.latest"); }
   std::string engine(int64_t step) const { return file("checkpoint-" + std::to_string(step) + ".engine"); }
   std::string state(int64_t step) const { return file("checkpoint-" + std::to_string(step) + ".state"); }
@@ -120,7 +122,7 @@ void remove_earlier_outputs(const Paths& paths) {
   for (const auto& entry : fs::directory_iterator(paths.dir)) {
     const std::string name = entry.path().filename().string();
     const bool ours = name == "frames.h5" || name == "frames.xmf" || name == "series.csv" ||
-                      name == "config.toml" || name.rfind("checkpoint", 0) == 0;
+                      name == "config.toml" || name == "bed.bin" || name.rfind("checkpoint", 0) == 0;
     if (ours) fs::remove(entry.path());
   }
 }
@@ -134,6 +136,7 @@ class Run {
 
  private:
   std::unique_ptr<Simulation> make_simulation(const ScenarioSetup& setup) const;
+  ScenarioSetup build_initial_state();
   void write_frame();
   void write_series_row();
   void checkpoint();
@@ -150,7 +153,70 @@ class Run {
   std::unique_ptr<SeriesFile> series_;
   int64_t frames_written_ = 0;
   int64_t last_checkpoint_ = -1;
+  // The prepared bed, saved into the output directory once the earlier outputs are gone.
+  std::optional<Bed> bed_;
+  std::string bed_keys_;
 };
+
+// A new run's initial state: from --bed FILE, the cache, or a fresh preparation
+// (which is then cached). Messages go to stderr unless --quiet.
+ScenarioSetup Run::build_initial_state() {
+  const std::vector<std::string> keys = scenario_.bed_keys(config_);
+  const std::string name = scenario_.name();
+  if (keys.empty()) {
+    if (!options_.bed.empty())
+      throw ConfigError("--bed " + options_.bed + ": this " + name + " run prepares no bed (it imports its state)");
+    return scenario_.build(config_, params_);
+  }
+  bed_keys_ = bed_keys_text(config_, keys);
+  auto say = [&](const std::string& text) {
+    if (!options_.quiet) std::fprintf(stderr, "%s: %s\n", name.c_str(), text.c_str());
+  };
+  if (!options_.bed.empty()) {
+    BedFile f = read_bed(options_.bed);
+    const std::string differ = bed_mismatch(f, name, bed_keys_);
+    if (!differ.empty())
+      throw ConfigError("--bed " + options_.bed + ": prepared with other keys than this run's (" + differ +
+                        "); a bed is reusable only with the same preparation keys (docs/scenarios.md \"Beds\")");
+    say("bed from " + options_.bed);
+    bed_ = std::move(f.bed);
+    return scenario_.from_bed(*bed_, config_, params_);
+  }
+  const std::string cache_dir = options_.no_bed_cache ? "" : bed_cache_dir();
+  const std::string cached = cache_dir.empty() ? "" : bed_cache_path(cache_dir, name, bed_keys_);
+  if (!cached.empty() && fs::exists(cached)) {
+    try {
+      BedFile f = read_bed(cached);
+      if (bed_mismatch(f, name, bed_keys_).empty()) {
+        say("bed from the cache, " + cached + " (--no-bed-cache prepares it anew)");
+        bed_ = std::move(f.bed);
+        return scenario_.from_bed(*bed_, config_, params_);
+      }
+      say("warning: " + cached + " holds another preparation (a hash collision?); preparing anew");
+    } catch (const SimulationError& e) {
+      say(std::string("warning: ") + e.what() + "; preparing anew");
+    }
+  }
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  PreparationProgress progress(options_.quiet ? PreparationProgress::Mode::off
+                               : terminal     ? PreparationProgress::Mode::terminal
+                                              : PreparationProgress::Mode::log,
+                               name);
+  scenario_.set_preparation_report([&progress](const SettleStatus& st) { progress(st); });
+  bed_ = scenario_.prepare(config_, params_);
+  scenario_.set_preparation_report({});
+  progress.finish("bed prepared");
+  if (!cached.empty()) {
+    try {
+      fs::create_directories(fs::path(cached).parent_path());
+      write_bed(cached, name, bed_keys_, *bed_);
+      say("bed cached in " + cached);
+    } catch (const std::exception& e) {
+      say(std::string("warning: cannot cache the bed: ") + e.what());
+    }
+  }
+  return scenario_.from_bed(*bed_, config_, params_);
+}
 
 std::unique_ptr<Simulation> Run::make_simulation(const ScenarioSetup& setup) const {
   SimulationSettings settings = params_.settings;
@@ -225,12 +291,16 @@ int Run::execute() {
     scenario_.start(*sim_, config_);
     scenario_.load_state(state);
   } else {
-    setup_ = scenario_.build(config_, params_);
+    setup_ = build_initial_state();
     sim_ = make_simulation(setup_);
     for (const ParticleInit& p : setup_.particles) sim_->add_particle(p);
     setup_.particles.clear();
     sim_->setup();
     if (options_.overwrite) remove_earlier_outputs(paths_);
+    if (bed_) {
+      write_bed(paths_.bed(), scenario_.name(), bed_keys_, *bed_);
+      bed_.reset();
+    }
     meta.domain = frame_domain(setup_.domain, setup_.gravity, params_.material.density, params_.mean_diameter);
     frames_ = std::make_unique<io::FrameWriter>(paths_.frames(), meta);
     series_ = std::make_unique<SeriesFile>(paths_.series(), scenario_.series_columns());
@@ -295,6 +365,11 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
   app.add_flag("--quiet", o.quiet, "no progress or summary output");
   auto* resume = app.add_flag("--resume", o.resume, "continue the run in --out from its last checkpoint");
   app.add_flag("--overwrite", o.overwrite, "replace an earlier run's outputs in --out")->excludes(resume);
+  app.add_option("--bed", o.bed,
+                 "start from this prepared bed (e.g. an earlier run's bed.bin; its preparation keys must match)")
+      ->excludes(resume);
+  app.add_flag("--no-bed-cache", o.no_bed_cache,
+               "neither read nor write the bed cache ($DILATANT_CACHE_DIR or ~/.cache/dilatant)");
   app.add_flag("--print-config", o.print_config, "print the resolved configuration and exit");
   CLI11_PARSE(app, argc, argv);
 

@@ -11,14 +11,14 @@ namespace {
 double mean_cube(double a, double b) { return (b * b * b * b - a * a * a * a) / (4 * (b - a)); }
 }  // namespace
 
-ShearedBed build_sheared_bed(const ShearedBedSpec& spec) {
+ShearedBed settle_sheared_bed(const ShearedBedSpec& spec) {
   const double pi = 3.14159265358979323846;
   const bool explicit_range = spec.diameter_min > 0 && spec.diameter_max > 0;
   const double dmin = explicit_range ? spec.diameter_min : spec.mean_diameter * (1 - spec.diameter_spread);
   const double dmax = explicit_range ? spec.diameter_max : spec.mean_diameter * (1 + spec.diameter_spread);
   const double v_mean = pi / 6 * mean_cube(dmin, dmax);
   const double area = spec.length_x * spec.length_y;
-  const double h_insert = static_cast<double>(spec.count) * v_mean / (0.25 * area);
+  const double h_insert = static_cast<double>(spec.count) * v_mean / (spec.insert_fraction * area);
 
   Domain settle_box;
   settle_box.lo = {0, 0, -dmax};
@@ -29,7 +29,16 @@ ShearedBed build_sheared_bed(const ShearedBedSpec& spec) {
   ins.diameter_min = dmin;
   ins.diameter_max = dmax;
   ins.seed = spec.seed;
-  const auto inserted = insert_random({{0, 0, 0}, {spec.length_x, spec.length_y, h_insert}}, settle_box, ins);
+  auto inserted = insert_random({{0, 0, 0}, {spec.length_x, spec.length_y, h_insert}}, settle_box, ins);
+  // Instead of a free fall of the whole height (about 40 ms under 100 m/s^2 for the
+  // default cell, and a hard landing), the loose packing is carried down to a
+  // volume fraction of compaction_fraction in compaction_time and stopped there; then
+  // gravity settles it.
+  if (spec.compaction_time > 0) {
+    const double ratio = spec.insert_fraction / spec.compaction_fraction;
+    set_compaction_velocities(inserted, spec.compaction_time,
+                              [ratio](const Vec3d& x) { return Vec3d{x.x, x.y, ratio * x.z}; });
+  }
 
   SimulationSettings s;
   s.gravity = {0, 0, -spec.settle_gravity};
@@ -38,10 +47,28 @@ ShearedBed build_sheared_bed(const ShearedBedSpec& spec) {
   Simulation sim(settle_box, {spec.material}, s);
   for (const ParticleInit& p : inserted) sim.add_particle(p);
   sim.add_wall(Wall::plane({0, 0, 0}, {0, 0, 1}));
-  settle(sim, spec.settle_gravity, spec.mean_diameter, spec.material.density * v_mean, 200000);
+  if (spec.compaction_time > 0) run_compaction(sim, spec.compaction_time, spec.material.density * v_mean, spec.report);
+  SettleSpec settle_spec;
+  settle_spec.gravity = spec.settle_gravity;
+  settle_spec.mean_diameter = spec.mean_diameter;
+  settle_spec.mean_mass = spec.material.density * v_mean;
+  settle_spec.max_time = spec.settle_max_time;
+  settle_spec.limit_key = spec.settle_limit_key;
+  settle_spec.report = spec.report;
+  settle(sim, settle_spec);
 
   ShearedBed bed;
   bed.particles = snapshot(sim);
+  double z_top = 0;
+  for (const ParticleInit& p : bed.particles) z_top = std::max(z_top, p.position.z);
+  bed.domain.lo = {0, 0, -dmax};
+  bed.domain.hi = {spec.length_x, spec.length_y, z_top + 2 * dmax};
+  bed.domain.periodic = {true, true, false};
+  return bed;
+}
+
+ShearedBed freeze_sheared_bed(const ShearedBed& settled, const ShearedBedSpec& spec) {
+  ShearedBed bed = settled;
   double z_top = 0;
   for (const ParticleInit& p : bed.particles) z_top = std::max(z_top, p.position.z);
   const double layer = spec.wall_thickness * spec.mean_diameter;
@@ -49,6 +76,7 @@ ShearedBed build_sheared_bed(const ShearedBedSpec& spec) {
   bed.top_z = z_top - layer;
   for (ParticleInit& p : bed.particles) {
     p.angular_velocity = {0, 0, 0};
+    p.group = Group::free;
     if (p.position.z < bed.bottom_z) {
       p.group = Group::kinematic;
       p.velocity = {0, 0, 0};
@@ -61,11 +89,10 @@ ShearedBed build_sheared_bed(const ShearedBedSpec& spec) {
       p.velocity = {0, 0, 0};
     }
   }
-  bed.domain.lo = {0, 0, -dmax};
-  bed.domain.hi = {spec.length_x, spec.length_y, z_top + 2 * dmax};
-  bed.domain.periodic = {true, true, false};
   return bed;
 }
+
+ShearedBed build_sheared_bed(const ShearedBedSpec& spec) { return freeze_sheared_bed(settle_sheared_bed(spec), spec); }
 
 ShearedBed tile_bed(const ShearedBed& bed, int nx, int ny) {
   ShearedBed out = bed;

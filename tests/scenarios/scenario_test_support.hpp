@@ -58,8 +58,9 @@ inline Result run_command(const ScratchDir& dir, const std::string& command) {
 }
 
 /// Runs bin/<program> with arguments; captures stderr.
+/// The bed cache is the scratch directory's own (never the user's ~/.cache/dilatant).
 inline Result run(const ScratchDir& dir, const std::string& program, const std::string& args) {
-  return run_command(dir, program_path(program) + " " + args);
+  return run_command(dir, "DILATANT_CACHE_DIR=" + (dir / "cache") + " " + program_path(program) + " " + args);
 }
 
 // Tiny cases: a 4 x 4 mm cell of 400 particles settles and runs in about a second.

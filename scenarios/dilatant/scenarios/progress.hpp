@@ -1,8 +1,14 @@
 #pragma once
-// Progress of a long run on stderr: simulated time, steps/s, particle-steps/s, ETA.
-// Silent when stderr is not a terminal or when asked to be.
+// Progress on stderr. Progress: a long run's simulated time, steps/s, particle-steps/s,
+// ETA (silent when stderr is not a terminal or when asked to be).
+// PreparationProgress: a bed's preparation phase by phase (docs/scenarios.md
+// "Preparation"): the phase, its simulated time against its limit, the rms speed against
+// the speed at which the bed counts as settled, and an ETA from the rms speed's decay.
 #include <chrono>
 #include <cstdint>
+#include <string>
+
+#include "dilatant/scenarios/packing.hpp"
 
 namespace dilatant {
 
@@ -22,6 +28,29 @@ class Progress {
   double dt_;
   double particles_;
   Clock::time_point start_, last_;
+};
+
+class PreparationProgress {
+ public:
+  /// off: nothing; terminal: one line redrawn twice a second; log: a line every 10 s
+  /// (stderr is a file or a pipe).
+  enum class Mode { off, terminal, log };
+  PreparationProgress(Mode mode, std::string scenario);
+  void operator()(const SettleStatus& status);
+  /// Ends the current line and prints what the preparation cost.
+  void finish(const std::string& what);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  double seconds_since(Clock::time_point t) const;
+  Mode mode_;
+  std::string scenario_, phase_;
+  Clock::time_point start_, phase_start_, last_draw_;
+  // The decay of ln(rms) per second of wall time, measured from a reference point
+  // taken every few seconds.
+  Clock::time_point ref_wall_;
+  double ref_log_rms_ = 0, ref_time_ = 0, rate_ = 0, sim_rate_ = 0;
+  bool drawn_ = false;
 };
 
 }  // namespace dilatant

@@ -1,12 +1,14 @@
 #pragma once
 // What a geometry supplies to the shared runner (runner.hpp): its keys and checks,
 // its initial state, an optional per-step control, and its time-series columns.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "dilatant/engine/simulation.hpp"
 #include "dilatant/scenarios/config.hpp"
+#include "dilatant/scenarios/packing.hpp"
 #include "dilatant/scenarios/run_parameters.hpp"
 #include "dilatant/scenarios/run_state.hpp"
 
@@ -21,6 +23,14 @@ struct ScenarioSetup {
   std::vector<ParticleInit> particles;  // empty when resuming
 };
 
+/// A prepared bed: the expensive part of a new run's initial state (the settled
+/// packing, the chute's prepared flow, the filled hopper), which bed_file.hpp saves,
+/// reloads and caches.
+struct Bed {
+  Domain domain;
+  std::vector<ParticleInit> particles;  // in id order
+};
+
 class Scenario {
  public:
   virtual ~Scenario() = default;
@@ -31,8 +41,20 @@ class Scenario {
   /// Checks that need the derived parameters (e.g. geometry that cannot hold the
   /// particles); throws ConfigError. Runs before any output is written.
   virtual void check(const Config&, const RunParameters&) const {}
-  /// Builds the initial state (packing, walls) of a new run.
-  virtual ScenarioSetup build(const Config& config, const RunParameters& run) = 0;
+  /// Builds the initial state (packing, walls) of a new run: by default from_bed(prepare()).
+  virtual ScenarioSetup build(const Config& config, const RunParameters& run) {
+    return from_bed(prepare(config, run), config, run);
+  }
+  /// The keys whose values make this run's bed (prepare() reads no others); empty when
+  /// the run has no bed to save or reuse (the box, an imported state): then build() is used.
+  virtual std::vector<std::string> bed_keys(const Config&) const { return {}; }
+  /// The expensive part (insertion, settling, ...), reporting its progress to the
+  /// preparation report.
+  virtual Bed prepare(const Config&, const RunParameters&) { return {}; }
+  /// The cheap part: the run's initial state from a prepared bed.
+  virtual ScenarioSetup from_bed(const Bed&, const Config&, const RunParameters&) { return {}; }
+  /// Where prepare() reports its progress (docs/scenarios.md "Preparation").
+  void set_preparation_report(std::function<void(const SettleStatus&)> report) { report_ = std::move(report); }
   /// Called once the Simulation holds its particles (new run or checkpoint).
   virtual void start(Simulation&, const Config&) {}
   /// True when after_step must run after every step (a controlled wall).
@@ -49,7 +71,15 @@ class Scenario {
   virtual void load_state(const RunState&) {}
   /// At the end of the run (e.g. export a dump into the output directory).
   virtual void finish(const Simulation&, const Config&, const std::string& /*out_dir*/) {}
+
+ protected:
+  std::function<void(const SettleStatus&)> report_;
 };
+
+/// The keys every bed depends on (particles, material, contact, timestep, skin, seed)
+/// plus every key of `section` except those named in `except`.
+std::vector<std::string> common_bed_keys(const Config& config, const std::string& section,
+                                         const std::vector<std::string>& except = {});
 
 /// Runs `steps` steps with the scenario's per-step control, if it has one, in one
 /// Simulation::run call (one pass over the particles per step).
