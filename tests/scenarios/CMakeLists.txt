@@ -1,7 +1,7 @@
 # Scenario layer: config validation (in process) and the executables end to end.
 include(GoogleTest)
 set(scenario_executables dilatant-shear-cell dilatant-shear-cell-gravity dilatant-chute dilatant-hopper dilatant-box)
-add_executable(scenario_tests config_test.cpp executables_test.cpp restart_test.cpp lammps_data_test.cpp)
+add_executable(scenario_tests config_test.cpp executables_test.cpp restart_test.cpp lammps_data_test.cpp bed_test.cpp)
 target_link_libraries(scenario_tests PRIVATE dilatant_scenario_runner GTest::gtest_main dilatant_warnings)
 target_include_directories(scenario_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(scenario_tests ${scenario_executables})

@@ -75,7 +75,7 @@ TEST(Restart, SigtermWritesTheFrameAndACheckpointThenResumesExactly) {
   // machine turns into a signal after the end or during the packing.
   const std::string series = dir / "b/series.csv";
   const Result stopped = run_command(
-      dir, "sh -c '" + program_path("dilatant-shear-cell") + " --out " + (dir / "b") + args +
+      dir, "sh -c 'DILATANT_CACHE_DIR=" + (dir / "cache") + " " + program_path("dilatant-shear-cell") + " --out " + (dir / "b") + args +
                " & pid=$!; while kill -0 $pid 2>/dev/null && [ $(cat " + series +
                " 2>/dev/null | wc -l) -lt 6 ]; do sleep 0.02; done; kill -TERM $pid; wait $pid'");
   ASSERT_EQ(stopped.exit_code, 143) << stopped.err;
