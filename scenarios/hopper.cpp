@@ -141,7 +141,7 @@ class Hopper : public Scenario {
     // Random insertion into a wedge jams near a volume fraction of 0.25: insert into
     // a taller wedge at 0.18, carry it down to 0.5 (compaction velocities, below jamming),
     // settle with the outlet closed, then open it.
-    const double insert_fraction = 0.18, compact_fraction = 0.5, compaction_time = 0.03;
+    const double insert_fraction = 0.18, compact_fraction = 0.5, compaction_time = 0.02;
     const double insert_height = h.fill_height(solid_volume(run) / insert_fraction);
     const double settle_height = std::max(insert_height, h.wall_height) + 2 * dmax;
     const double x_half = h.half_width(settle_height) + 2 * dmax;

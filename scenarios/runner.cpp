@@ -103,7 +103,7 @@ void resolve_config(Config& config, const Options& o, const Paths& paths) {
 }
 
 // Refuses to touch an earlier run unless asked (--overwrite or --resume).
-void prepare_output_dir(const Options& o, const Paths& paths) {
+void check_output_dir(const Options& o, const Paths& paths) {
   if (o.resume) {
     if (!fs::exists(paths.frames())) throw ConfigError(paths.frames() + ": nothing to resume (no frame file)");
     return;
@@ -112,7 +112,6 @@ void prepare_output_dir(const Options& o, const Paths& paths) {
     throw ConfigError(paths.frames() +
                       ": exists; refusing to overwrite an earlier run (use --overwrite to replace it, "
                       "or --resume to continue it)");
-  fs::create_directories(paths.dir);
 }
 
 // --overwrite: the earlier run's outputs, removed only once the new run's initial
@@ -261,9 +260,6 @@ void Run::checkpoint() {
 void Run::advance(int64_t steps) { run_steps(scenario_, *sim_, steps); }
 
 int Run::execute() {
-  // From here on a stop request ends the run at the next frame, with a checkpoint.
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
   io::RunMetadata meta;
   meta.dilatant_version = DILATANT_VERSION;
   meta.simd_arch = simd::arch_name();
@@ -296,6 +292,8 @@ int Run::execute() {
     for (const ParticleInit& p : setup_.particles) sim_->add_particle(p);
     setup_.particles.clear();
     sim_->setup();
+    // Created only now, so that a preparation that fails or is stopped leaves nothing.
+    fs::create_directories(paths_.dir);
     if (options_.overwrite) remove_earlier_outputs(paths_);
     if (bed_) {
       write_bed(paths_.bed(), scenario_.name(), bed_keys_, *bed_);
@@ -309,6 +307,10 @@ int Run::execute() {
     write_frame();
   }
   write_text_atomically(paths_.config(), config_.to_toml());
+  // From here on a stop request ends the run at the next frame, with a checkpoint
+  // (during the preparation it ends the process at once: there is nothing to keep).
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
 
   const bool show = !options_.quiet && ::isatty(STDERR_FILENO);
   Progress progress(show, sim_->step(), params_.end_step, params_.settings.timestep, sim_->particles().size());
@@ -385,7 +387,7 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
       std::fputs(config.to_toml().c_str(), stdout);
       return 0;
     }
-    prepare_output_dir(o, paths);
+    check_output_dir(o, paths);
     Run run(scenario, config, params, paths, o);
     return run.execute();
   } catch (const ConfigError& e) {

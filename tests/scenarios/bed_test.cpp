@@ -1,6 +1,8 @@
 // Prepared beds: the bed file round trip and its checks (in process), and the
 // executables reusing a bed from the cache or from --bed, refusing one prepared with
 // other keys, and stopping a settling that exceeds its limit.
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +12,7 @@
 #include "dilatant/engine/error.hpp"
 #include "dilatant/io/frame_reader.hpp"
 #include "dilatant/scenarios/bed_file.hpp"
+#include "dilatant/scenarios/sheared_bed.hpp"
 #include "scenario_test_support.hpp"
 
 namespace dilatant::test {
@@ -156,7 +159,42 @@ TEST(Executables, SettlingBeyondItsLimitIsAnErrorNamingTheLimit) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("not at rest"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("shear_cell.settle_max_time"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir / "a/frames.h5"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "a")) << "a failed preparation left an output directory";
+}
+
+}  // namespace
+}  // namespace dilatant::test
+
+namespace dilatant::test {
+namespace {
+
+// The compacted and settled packing (sheared_bed.hpp) is a dense random packing at
+// rest: its middle half between 0.55 (random loose packing of frictional spheres) and
+// 0.64 (random close packing), no particle below the floor or left far above the bed.
+TEST(ShearedBed, CompactedAndSettledPackingIsDenseAndAtRest) {
+  ShearedBedSpec spec;
+  spec.count = 600;
+  spec.length_x = spec.length_y = 4e-3;
+  const ShearedBed bed = settle_sheared_bed(spec);
+  ASSERT_EQ(bed.particles.size(), 600u);
+  double top = 0, ke = 0, m = 0;
+  for (const ParticleInit& p : bed.particles) {
+    EXPECT_GE(p.position.z, p.radius * 0.99) << "particle " << p.id << " below the floor";
+    top = std::max(top, p.position.z);
+  }
+  double solid = 0;
+  for (const ParticleInit& p : bed.particles) {
+    const double mass = spec.material.density * 4.0 / 3.0 * 3.14159265358979 * p.radius * p.radius * p.radius;
+    ke += 0.5 * mass * dot(p.velocity, p.velocity), m += mass;
+    if (p.position.z > 0.25 * top && p.position.z < 0.75 * top)
+      solid += 4.0 / 3.0 * 3.14159265358979 * p.radius * p.radius * p.radius;
+  }
+  const double phi = solid / (spec.length_x * spec.length_y * 0.5 * top);
+  EXPECT_GT(phi, 0.55);
+  EXPECT_LT(phi, 0.64);
+  // At rest by settle()'s own criterion, rms speed below 1 % of sqrt(g d); settle()
+  // divides by the expected mean mass, which this sample's misses by about 1 %: 2 % slack.
+  EXPECT_LT(std::sqrt(2 * ke / m), 1.02 * 0.01 * std::sqrt(spec.settle_gravity * spec.mean_diameter));
 }
 
 }  // namespace
