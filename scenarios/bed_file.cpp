@@ -1,5 +1,7 @@
 #include "dilatant/scenarios/bed_file.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -103,7 +105,8 @@ void write_bed(const std::string& path, const std::string& scenario, const std::
   for (int a = 0; a < 3; ++a) head << ' ' << hexfloat(d.hi_of(a));
   for (int a = 0; a < 3; ++a) head << ' ' << (d.periodic[a] ? 1 : 0);
   head << "\nparticles " << records.size() << ' ' << hex64(fnv1a(records.data(), bytes)) << "\n";
-  const std::string tmp = path + ".tmp";
+  // A name of this process's own: two runs caching the same bed at once each rename a whole file.
+  const std::string tmp = path + ".tmp." + std::to_string(static_cast<long long>(::getpid()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     const std::string h = head.str();

@@ -176,7 +176,7 @@ ScenarioSetup Run::build_initial_state() {
     const std::string differ = bed_mismatch(f, name, bed_keys_);
     if (!differ.empty())
       throw ConfigError("--bed " + options_.bed + ": prepared with other keys than this run's (" + differ +
-                        "); a bed is reusable only with the same preparation keys (docs/scenarios.md \"Beds\")");
+                        "); a bed is reusable only with the same preparation keys (docs/scenarios.md \"Preparation and beds\")");
     say("bed from " + options_.bed);
     bed_ = std::move(f.bed);
     return scenario_.from_bed(*bed_, config_, params_);

@@ -35,7 +35,7 @@ struct BedFile {
   Bed bed;
 };
 
-/// Writes atomically (path.tmp, then rename). Throws SimulationError.
+/// Writes atomically (path.tmp.PID, then rename). Throws SimulationError.
 void write_bed(const std::string& path, const std::string& scenario, const std::string& keys_text, const Bed& bed);
 /// Throws SimulationError naming the file and what is wrong with it.
 BedFile read_bed(const std::string& path);
