@@ -20,6 +20,7 @@ add_library(dilatant_scenario_runner STATIC
   series_file.cpp
   slab_profiles.cpp
   progress.cpp
+  bed_file.cpp
   runner.cpp
   particle_wall_cell.cpp
   hopper.cpp

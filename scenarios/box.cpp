@@ -151,6 +151,8 @@ class Box : public Scenario {
     const std::string name = c.text("box.export");
     if (name.empty()) return;
     const std::filesystem::path target = export_path(name, out_dir);
+    // --out itself is created once the run is set up (nothing is left by a failed one).
+    if (target.parent_path() == std::filesystem::path(out_dir)) return;
     std::error_code error;
     const std::filesystem::path parent = target.parent_path().empty() ? "." : target.parent_path();
     if (!std::filesystem::is_directory(parent, error))

@@ -18,6 +18,7 @@
 #include "dilatant/io/frame_writer.hpp"
 #include "dilatant/io/io_error.hpp"
 #include "dilatant/kernels/simd.hpp"
+#include "dilatant/scenarios/bed_file.hpp"
 #include "dilatant/scenarios/frame_capture.hpp"
 #include "dilatant/scenarios/progress.hpp"
 #include "dilatant/scenarios/series_file.hpp"
@@ -39,11 +40,11 @@ extern "C" void request_stop(int sig) {
 constexpr int64_t max_materials = 1000;
 
 struct Options {
-  std::string config_file, out;
+  std::string config_file, out, bed;
   std::vector<std::string> sets;
   std::optional<int64_t> threads, seed, steps;
   std::optional<double> duration, frame_every;
-  bool quiet = false, resume = false, overwrite = false, print_config = false;
+  bool quiet = false, resume = false, overwrite = false, print_config = false, no_bed_cache = false;
 };
 
 struct Paths {
@@ -52,6 +53,7 @@ struct Paths {
   std::string frames() const { return file("frames.h5"); }
   std::string config() const { return file("config.toml"); }
   std::string series() const { return file("series.csv"); }
+  std::string bed() const { return file("bed.bin"); }
   std::string latest() const { return file("checkpoint.latest"); }
   std::string engine(int64_t step) const { return file("checkpoint-" + std::to_string(step) + ".engine"); }
   std::string state(int64_t step) const { return file("checkpoint-" + std::to_string(step) + ".state"); }
@@ -106,7 +108,7 @@ void resolve_config(Config& config, const Options& o, const Paths& paths) {
 }
 
 // Refuses to touch an earlier run unless asked (--overwrite or --resume).
-void prepare_output_dir(const Options& o, const Paths& paths) {
+void check_output_dir(const Options& o, const Paths& paths) {
   if (o.resume) {
     // Without its frame file a checkpoint still continues (into a new frames.h5): a run
     // continued on another machine from its stored checkpoint (reproduction/README.md).
@@ -118,7 +120,6 @@ void prepare_output_dir(const Options& o, const Paths& paths) {
     throw ConfigError(paths.frames() +
                       ": exists; refusing to overwrite an earlier run (use --overwrite to replace it, "
                       "or --resume to continue it)");
-  fs::create_directories(paths.dir);
 }
 
 // --overwrite: the earlier run's outputs, removed only once the new run's initial
@@ -128,7 +129,7 @@ void remove_earlier_outputs(const Paths& paths) {
   for (const auto& entry : fs::directory_iterator(paths.dir)) {
     const std::string name = entry.path().filename().string();
     const bool ours = name == "frames.h5" || name == "frames.xmf" || name == "series.csv" ||
-                      name == "config.toml" || name.rfind("checkpoint", 0) == 0;
+                      name == "config.toml" || name == "bed.bin" || name.rfind("checkpoint", 0) == 0;
     if (ours) fs::remove(entry.path());
   }
 }
@@ -143,6 +144,7 @@ class Run {
  private:
   std::unique_ptr<Simulation> make_simulation(const ScenarioSetup& setup) const;
   void check_unchanged_physics(const RunState& state) const;
+  ScenarioSetup build_initial_state();
   void write_frame();
   void write_series_row();
   void checkpoint();
@@ -159,7 +161,70 @@ class Run {
   std::unique_ptr<SeriesFile> series_;
   int64_t frames_written_ = 0;
   int64_t last_checkpoint_ = -1;
+  // The prepared bed, saved into the output directory once the earlier outputs are gone.
+  std::optional<Bed> bed_;
+  std::string bed_keys_;
 };
+
+// A new run's initial state: from --bed FILE, the cache, or a fresh preparation
+// (which is then cached). Messages go to stderr unless --quiet.
+ScenarioSetup Run::build_initial_state() {
+  const std::vector<std::string> keys = scenario_.bed_keys(config_);
+  const std::string name = scenario_.name();
+  if (keys.empty()) {
+    if (!options_.bed.empty())
+      throw ConfigError("--bed " + options_.bed + ": this " + name + " run prepares no bed (it imports its state)");
+    return scenario_.build(config_, params_);
+  }
+  bed_keys_ = bed_keys_text(config_, keys);
+  auto say = [&](const std::string& text) {
+    if (!options_.quiet) std::fprintf(stderr, "%s: %s\n", name.c_str(), text.c_str());
+  };
+  if (!options_.bed.empty()) {
+    BedFile f = read_bed(options_.bed);
+    const std::string differ = bed_mismatch(f, name, bed_keys_);
+    if (!differ.empty())
+      throw ConfigError("--bed " + options_.bed + ": prepared with other keys than this run's (" + differ +
+                        "); a bed is reusable only with the same preparation keys (docs/scenarios.md \"Preparation and beds\")");
+    say("bed from " + options_.bed);
+    bed_ = std::move(f.bed);
+    return scenario_.from_bed(*bed_, config_, params_);
+  }
+  const std::string cache_dir = options_.no_bed_cache ? "" : bed_cache_dir();
+  const std::string cached = cache_dir.empty() ? "" : bed_cache_path(cache_dir, name, bed_keys_);
+  if (!cached.empty() && fs::exists(cached)) {
+    try {
+      BedFile f = read_bed(cached);
+      if (bed_mismatch(f, name, bed_keys_).empty()) {
+        say("bed from the cache, " + cached + " (--no-bed-cache prepares it anew)");
+        bed_ = std::move(f.bed);
+        return scenario_.from_bed(*bed_, config_, params_);
+      }
+      say("warning: " + cached + " holds another preparation (a hash collision?); preparing anew");
+    } catch (const SimulationError& e) {
+      say(std::string("warning: ") + e.what() + "; preparing anew");
+    }
+  }
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  PreparationProgress progress(options_.quiet ? PreparationProgress::Mode::off
+                               : terminal     ? PreparationProgress::Mode::terminal
+                                              : PreparationProgress::Mode::log,
+                               name);
+  scenario_.set_preparation_report([&progress](const SettleStatus& st) { progress(st); });
+  bed_ = scenario_.prepare(config_, params_);
+  scenario_.set_preparation_report({});
+  progress.finish("bed prepared");
+  if (!cached.empty()) {
+    try {
+      fs::create_directories(fs::path(cached).parent_path());
+      write_bed(cached, name, bed_keys_, *bed_);
+      say("bed cached in " + cached);
+    } catch (const std::exception& e) {
+      say(std::string("warning: cannot cache the bed: ") + e.what());
+    }
+  }
+  return scenario_.from_bed(*bed_, config_, params_);
+}
 
 std::unique_ptr<Simulation> Run::make_simulation(const ScenarioSetup& setup) const {
   SimulationSettings settings = params_.settings;
@@ -222,9 +287,6 @@ void Run::checkpoint() {
 void Run::advance(int64_t steps) { run_steps(scenario_, *sim_, steps); }
 
 int Run::execute() {
-  // From here on a stop request ends the run at the next frame, with a checkpoint.
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
   io::RunMetadata meta;
   meta.dilatant_version = DILATANT_VERSION;
   meta.simd_arch = simd::arch_name();
@@ -276,7 +338,7 @@ int Run::execute() {
     scenario_.start(*sim_, config_);
     scenario_.load_state(state);
   } else {
-    setup_ = scenario_.build(config_, params_);
+    setup_ = build_initial_state();
     sim_ = make_simulation(setup_);
     try {
       for (const ParticleInit& p : setup_.particles) sim_->add_particle(p);
@@ -287,7 +349,13 @@ int Run::execute() {
       if (source.empty()) throw;
       throw SimulationError(source + ": " + e.what());
     }
+    // Created only now, so that a preparation that fails or is stopped leaves nothing.
+    fs::create_directories(paths_.dir);
     if (options_.overwrite) remove_earlier_outputs(paths_);
+    if (bed_) {
+      write_bed(paths_.bed(), scenario_.name(), bed_keys_, *bed_);
+      bed_.reset();
+    }
     meta.domain = frame_domain(setup_.domain, setup_.gravity, params_.material.density, params_.mean_diameter);
     frames_ = std::make_unique<io::FrameWriter>(paths_.frames(), meta);
     scenario_.start(*sim_, config_);  // before the columns: they may depend on the started state (slabs)
@@ -296,6 +364,10 @@ int Run::execute() {
     write_frame();
   }
   write_text_atomically(paths_.config(), config_.to_toml());
+  // From here on a stop request ends the run at the next frame, with a checkpoint
+  // (during the preparation it ends the process at once: there is nothing to keep).
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
 
   const bool show = !options_.quiet && ::isatty(STDERR_FILENO);
   Progress progress(show, sim_->step(), params_.end_step, params_.settings.timestep, sim_->particles().size());
@@ -352,6 +424,11 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
   app.add_flag("--quiet", o.quiet, "no progress or summary output");
   auto* resume = app.add_flag("--resume", o.resume, "continue the run in --out from its last checkpoint");
   app.add_flag("--overwrite", o.overwrite, "replace an earlier run's outputs in --out")->excludes(resume);
+  app.add_option("--bed", o.bed,
+                 "start from this prepared bed (e.g. an earlier run's bed.bin; its preparation keys must match)")
+      ->excludes(resume);
+  app.add_flag("--no-bed-cache", o.no_bed_cache,
+               "neither read nor write the bed cache ($DILATANT_CACHE_DIR or ~/.cache/dilatant)");
   app.add_flag("--print-config", o.print_config, "print the resolved configuration and exit");
   app.set_version_flag("--version", version_line(program));
   CLI11_PARSE(app, argc, argv);
@@ -371,7 +448,7 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
       std::fputs(config.to_toml().c_str(), stdout);
       return 0;
     }
-    prepare_output_dir(o, paths);
+    check_output_dir(o, paths);
     scenario.check_output(config, paths.dir);
     Run run(scenario, config, params, paths, o);
     return run.execute();

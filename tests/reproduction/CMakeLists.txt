@@ -43,4 +43,6 @@ bash '${PROJECT_SOURCE_DIR}/reproduction/run.sh' --quick --no-build --build-dir 
 --docdir '${repro_dir}/quick/fresh/docs' -- --directory '${repro_dir}/quick/fresh' --quiet && \
 ${repro_python} '${CMAKE_CURRENT_SOURCE_DIR}/quick_check.py' --fresh '${repro_dir}/quick/fresh/work' \
 '${repro_dir}/quick/fresh/results'")
-set_tests_properties(reproduction_quick PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS "slow;reproduction")
+# The bed cache is the test's own, not ~/.cache/dilatant (a rerun reuses its beds).
+set_tests_properties(reproduction_quick PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS "slow;reproduction"
+                     ENVIRONMENT "DILATANT_CACHE_DIR=${repro_dir}/quick-cache")
