@@ -64,9 +64,11 @@ void BM_PairKernel(benchmark::State& state) {
   fs.timestep = ss.timestep;
   const MinimumImage box = sim->domain().minimum_image();
   Scheduler sched(threads);
+  ParticleRows rows;
+  rows.copy_all(p, sched);
 
   for (auto _ : state) {
-    pc.compute(nl, sim->force_tasks(), p, box, fs, true, true, sched);
+    pc.compute(nl, sim->force_tasks(), p, rows, box, fs, true, true, sched);
     benchmark::ClobberMemory();
   }
   const double n = static_cast<double>(p.size()), it = static_cast<double>(state.iterations());

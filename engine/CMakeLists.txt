@@ -3,6 +3,7 @@ add_library(dilatant_engine STATIC
   force_task_plan.cpp
   neighbor_list.cpp
   pair_contacts.cpp
+  particle_rows.cpp
   particle_store.cpp
   simulation.cpp
   triangle_mesh.cpp

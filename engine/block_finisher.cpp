@@ -36,6 +36,7 @@ bool BlockFinisher::operator()(std::size_t begin, std::size_t end, bool shared) 
   const double dt = p_.settings.timestep;
   const double step =
       kinematic_drift_deferred_ ? drift_free(p_.store, dt, begin, end) : drift(p_.store, dt, begin, end);
+  p_.rows.copy(p_.store, begin, end);  // deferred kinematic ones again when they drift
   return p_.neighbors.moved_in_block(p_.store, begin, end, step);
 }
 

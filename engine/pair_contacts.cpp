@@ -58,9 +58,13 @@ struct TaskScratch {
   }
 };
 
-PairParticleView particle_view(const ParticleStore& p) {
-  return {p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
-          p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data()};
+static_assert(ParticleRows::position_stride == PairParticleView::position_stride &&
+                  ParticleRows::motion_stride == PairParticleView::motion_stride,
+              "the rows are laid out as the kernels read them");
+
+PairParticleView particle_view(const ParticleStore& p, const ParticleRows& rows) {
+  return {p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(),     p.vy.data(),      p.vz.data(),
+          p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data(), rows.positions(), rows.motions()};
 }
 
 // Makes v hold n elements whose values the caller overwrites. Growing reallocates to
@@ -105,7 +109,8 @@ int PairContacts::size_state(std::size_t n, const ForceSettings& s) {
   return constant_count;
 }
 
-void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
+void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStore& p, const ParticleRows& rows,
+                                      const MinimumImage& box,
                                       const ForceSettings& s, Scheduler& sched) {
   // The previous slots' state, merged from and then released (kept, it would double
   // the per-slot state between rebuilds).
@@ -117,7 +122,7 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
   AlignedVector<uint8_t> old_flag;
   old_flag.swap(flag_);
   const int constant_count = size_state(nl.pair_count(), s);
-  const PairParticleView pv = particle_view(p);
+  const PairParticleView pv = particle_view(p, rows);
   const bool keep_separated = s.contact.history == HistoryMode::keep_until_rebuild;
   const int32_t *i = nl.i(), *j = nl.j(), *previous_j = nl.previous_j();
   sched.for_chunks(nl.particle_count(), NeighborList::chunk, [&](std::size_t begin, std::size_t end) {
@@ -144,7 +149,8 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
   });
 }
 
-void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
+void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const ParticleRows& rows,
+                         const MinimumImage& box,
                          const ForceSettings& s, const CarriedHistories& carried,
                          const std::vector<int64_t>& index_of_id, Scheduler& sched) {
   const std::size_t n = nl.pair_count();
@@ -160,7 +166,7 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
     const int32_t* it = std::lower_bound(j + nl.row_begin(a), last, b);
     return (it != last && *it == b) ? static_cast<int64_t>(it - j) : -1;
   };
-  const PairParticleView pv = particle_view(p);
+  const PairParticleView pv = particle_view(p, rows);
   const bool only_overlapping = s.contact.history == HistoryMode::keep_until_rebuild;
   sched.for_chunks(carried.size(), 1, [&](std::size_t part, std::size_t) {
     for (const CarriedHistory& h : carried[part]) {
@@ -185,9 +191,9 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const M
 }
 
 void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, ParticleStore& p,
-                           const MinimumImage& box, const ForceSettings& s, bool update_history, bool record_forces,
+                           const ParticleRows& rows, const MinimumImage& box, const ForceSettings& s, bool update_history, bool record_forces,
                            Scheduler& sched, const std::function<void(std::size_t task)>& task_done) {
-  const PairParticleView pv = particle_view(p);
+  const PairParticleView pv = particle_view(p, rows);
   PairStateView sv{};
   for (int c = 0; c < max_pair_constants; ++c) sv.constants[c] = constants_[c].data();
   sv.friction = material_count_ > 1 ? friction_.data() : nullptr;

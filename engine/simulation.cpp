@@ -138,12 +138,13 @@ void Simulation::rebuild(bool reorder) {
     update_kick_factors();
     bin_grid();
   }
+  rows_.copy_all(store_, scheduler_);  // wrapped, perhaps reordered
   neighbors_.build(store_, domain_, grid_, settings_.skin, scheduler_);
   force_tasks_.build(neighbors_, scheduler_);
   if (same_indices)
-    pairs_.adopt_same_indices(neighbors_, store_, domain_.minimum_image(), settings_, scheduler_);
+    pairs_.adopt_same_indices(neighbors_, store_, rows_, domain_.minimum_image(), settings_, scheduler_);
   else
-    pairs_.adopt(neighbors_, store_, domain_.minimum_image(), settings_, carried, index_of_id_, scheduler_);
+    pairs_.adopt(neighbors_, store_, rows_, domain_.minimum_image(), settings_, carried, index_of_id_, scheduler_);
   wall_contacts_.build(walls_, store_, grid_, settings_.skin, reorder ? &order : nullptr);
 }
 
@@ -183,7 +184,7 @@ void Simulation::bin_grid() {
 }
 
 bool Simulation::compute_forces(ForcePass pass, bool kinematic_drift_deferred) {
-  const BlockFinisher finish({store_, neighbors_, force_tasks_, pairs_, walls_, wall_contacts_, settings_,
+  const BlockFinisher finish({store_, rows_, neighbors_, force_tasks_, pairs_, walls_, wall_contacts_, settings_,
                               settings_.gravity, kick_v_.data(), kick_w_.data()},
                              pass, kinematic_drift_deferred);
   auto block = [&](std::size_t b, bool shared) {
@@ -215,7 +216,7 @@ bool Simulation::compute_forces(ForcePass pass, bool kinematic_drift_deferred) {
   // no one reads them.
   const bool update_history = pass != ForcePass::setup;
   const bool record_forces = pass != ForcePass::within_run;
-  pairs_.compute(neighbors_, force_tasks_, store_, domain_.minimum_image(), settings_, update_history, record_forces,
+  pairs_.compute(neighbors_, force_tasks_, store_, rows_, domain_.minimum_image(), settings_, update_history, record_forces,
                  scheduler_, task_done);
   check_overlaps();
   if (pass == ForcePass::within_run) translate_walls();
@@ -229,6 +230,7 @@ bool Simulation::kick_and_drift(std::size_t begin, std::size_t end) {
 
 bool Simulation::drift_and_check(std::size_t begin, std::size_t end) {
   const double step = drift(store_, settings_.timestep, begin, end);
+  rows_.copy(store_, begin, end);
   return neighbors_.moved_in_block(store_, begin, end, step);
 }
 
@@ -251,6 +253,8 @@ bool Simulation::initial_integrate() {
 
 void Simulation::run(int64_t steps, KinematicControl* control) {
   setup();
+  // The caller may have changed particles since the last run (ParticleRows).
+  rows_.copy_all(store_, scheduler_);
   // Within a run, a step's last pass also does the next step's first
   // (ForcePass::within_run); the last step of the run ends at the step boundary.
   // With a control, the kinematic particles drift after it instead.
@@ -280,6 +284,7 @@ bool Simulation::drift_kinematic() {
   const double dt = settings_.timestep;
   ParticleStore& p = store_;
   for (std::size_t n : kinematic_) p.x[n] += dt * p.vx[n], p.y[n] += dt * p.vy[n], p.z[n] += dt * p.vz[n];
+  rows_.copy(store_, kinematic_);  // their new positions and the velocities the control set
   return neighbors_.moved_after_block_check(store_, kinematic_);
 }
 

@@ -84,22 +84,26 @@ void expect_both_carries_agree(HistoryMode mode) {
   build(nl);
   ForceTaskPlan plan;
   plan.build(nl, sched);
-  pc.adopt(nl, p, box, s, {}, index_of_id, sched);
+  ParticleRows rows;
+  rows.copy_all(p, sched);
+  pc.adopt(nl, p, rows, box, s, {}, index_of_id, sched);
   for (int step = 0; step < 60; ++step) {  // 60 um at 1 m/s: many pairs part and meet
     drift(1);
-    pc.compute(nl, plan, p, box, s, true, true, sched);
+    rows.copy_all(p, sched);
+    pc.compute(nl, plan, p, rows, box, s, true, true, sched);
   }
   // As in a step, the particles drift between the last force evaluation and the
   // rebuild: some pairs touch now that did not then, and the other way round. Here
   // backwards for 20 steps: straight paths only part, so pairs that parted come back.
   for (std::size_t n = 0; n < p.size(); ++n) p.vx[n] = -p.vx[n], p.vy[n] = -p.vy[n], p.vz[n] = -p.vz[n];
   drift(20);
+  rows.copy_all(p, sched);
   const CarriedHistories carried = pc.touching_histories(nl, p, mode, sched);
   build(nl);  // the same indices: the old rows are nl.previous_j()
 
   PairContacts by_id = pc, by_merge = pc;
-  by_id.adopt(nl, p, box, s, carried, index_of_id, sched);
-  by_merge.adopt_same_indices(nl, p, box, s, sched);
+  by_id.adopt(nl, p, rows, box, s, carried, index_of_id, sched);
+  by_merge.adopt_same_indices(nl, p, rows, box, s, sched);
   std::size_t restored = 0, with_shear = 0, restored_separated = 0;
   for (std::size_t a = 0; a < nl.particle_count(); ++a)
     for (std::size_t k = nl.row_begin(a); k < nl.row_end(a); ++k) {

@@ -13,6 +13,7 @@
 #include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/pair_contacts.hpp"
+#include "dilatant/engine/particle_rows.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/wall.hpp"
 #include "dilatant/engine/wall_contacts.hpp"
@@ -32,6 +33,7 @@ class BlockFinisher {
   /// Everything a block's particles need; referenced, not copied.
   struct Parts {
     ParticleStore& store;
+    ParticleRows& rows;  // copied where the block drifts
     NeighborList& neighbors;  // the skin check keeps its per-block bounds there
     const ForceTaskPlan& tasks;
     const PairContacts& pairs;

@@ -14,6 +14,7 @@
 #include "dilatant/engine/force_settings.hpp"
 #include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
+#include "dilatant/engine/particle_rows.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/scheduler.hpp"
 #include "dilatant/kernels/material.hpp"
@@ -49,7 +50,7 @@ class PairContacts {
   /// keep_until_rebuild a history is restored only if the pair overlaps in the current
   /// positions, as LIGGGHTS 3.8's neighbour build does (neigh_gran.cpp); others start
   /// from zero.
-  void adopt(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box, const ForceSettings& s,
+  void adopt(const NeighborList& nl, const ParticleStore& p, const ParticleRows& rows, const MinimumImage& box, const ForceSettings& s,
              const CarriedHistories& carried, const std::vector<int64_t>& index_of_id,
              Scheduler& sched);
 
@@ -57,7 +58,8 @@ class PairContacts {
   /// rebuild after which every particle kept its index (no reorder): each particle's
   /// old row (nl.previous_j()) and new row are both sorted by j, so one merge per row
   /// finds every pair's old slot, with no records, ids or searches.
-  void adopt_same_indices(const NeighborList& nl, const ParticleStore& p, const MinimumImage& box,
+  void adopt_same_indices(const NeighborList& nl, const ParticleStore& p, const ParticleRows& rows,
+                          const MinimumImage& box,
                           const ForceSettings& s, Scheduler& sched);
 
   /// The combined materials, material_count^2 of them (a, b at a * count + b).
@@ -66,13 +68,15 @@ class PairContacts {
     material_count_ = material_count;
   }
 
-  /// Evaluates every touching pair, task by task of `plan` (built for nl). Each
+  /// Evaluates every touching pair, task by task of `plan` (built for nl), reading
+  /// each pair's j from `rows` (which must equal p). Each
   /// particle's contacts with partners in its own task are summed into p.f and p.t
   /// (overwritten first), in slot order; what a particle receives from pairs of
   /// earlier tasks waits for add_remote_as_j. With record_forces, each touching
   /// slot's force is kept for force(k) (output). task_done(t), if given, runs on
   /// task t's thread once its sums are stored.
-  void compute(const NeighborList& nl, const ForceTaskPlan& plan, ParticleStore& p, const MinimumImage& box,
+  void compute(const NeighborList& nl, const ForceTaskPlan& plan, ParticleStore& p, const ParticleRows& rows,
+               const MinimumImage& box,
                const ForceSettings& s, bool update_history, bool record_forces, Scheduler& sched,
                const std::function<void(std::size_t task)>& task_done = {});
 

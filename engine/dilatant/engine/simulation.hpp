@@ -133,6 +133,7 @@ class Simulation {
   SimulationSettings settings_;
   Scheduler scheduler_;
   ParticleStore store_;
+  ParticleRows rows_;  // store_'s fields the pair kernels gather, as rows
   std::vector<Wall> walls_;
   CellGrid grid_;
   NeighborList neighbors_;

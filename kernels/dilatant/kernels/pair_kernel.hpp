@@ -34,12 +34,17 @@
 
 namespace dilatant {
 
-/// Read-only particle fields the pair loops need (structure of arrays).
+/// Read-only particle fields the pair loops need: the store's arrays, read for a
+/// pair's i (consecutive slots share their i, see Lanes::SortedIndex), and the same
+/// values as rows, gathered for its j (one cache line per particle, not one per field).
 struct PairParticleView {
   const double *x, *y, *z;
   const double *vx, *vy, *vz;
   const double *wx, *wy, *wz;
   const double* radius;
+  const double* position_rows;  // x, y, z, radius per particle
+  const double* motion_rows;    // vx, vy, vz, wx, wy, wz and two unused per particle
+  static constexpr std::size_t position_stride = 4, motion_stride = 8;
 };
 
 /// Periodic box lengths and their inverses; inverse 0 on a bounded axis turns the
@@ -93,13 +98,15 @@ DILATANT_KERNEL PairGeometry<T> pair_geometry(const PairParticleView& p, const M
   const typename L::SortedIndex si = L::sorted_index(i);  // a list's i are in row order
   PairGeometry<T> g;
   const Vec3<T> xi{L::gather(p.x, si), L::gather(p.y, si), L::gather(p.z, si)};
-  const Vec3<T> xj{L::gather(p.x, j), L::gather(p.y, j), L::gather(p.z, j)};
+  T row_j[4];  // x, y, z, r of j
+  L::template gather_rows4<PairParticleView::position_stride>(p.position_rows, j, row_j);
+  const Vec3<T> xj{row_j[0], row_j[1], row_j[2]};
   // x_i - (x_j's ghost near x_i), as LIGGGHTS forms it; x_j - 0 is x_j exactly.
   g.d.x = xi.x - (xj.x + T(box.length[0]) * simd::nearest((xi.x - xj.x) * T(box.inverse[0])));
   g.d.y = xi.y - (xj.y + T(box.length[1]) * simd::nearest((xi.y - xj.y) * T(box.inverse[1])));
   g.d.z = xi.z - (xj.z + T(box.length[2]) * simd::nearest((xi.z - xj.z) * T(box.inverse[2])));
   g.ri = L::gather(p.radius, si);
-  g.rj = L::gather(p.radius, j);
+  g.rj = row_j[3];
   g.rsq = dot(g.d, g.d);
   return g;
 }
@@ -222,10 +229,12 @@ DILATANT_KERNEL ContactBatch<T> evaluate_contacts(const ContactSettings& s, cons
   kin.en = rinv * g.d;
   kin.deltan = (g.ri + g.rj) - r;
   const typename L::SortedIndex si = L::sorted_index(i);  // compacted in slot order: i in row order
-  kin.vr = {L::gather(p.vx, si) - L::gather(p.vx, j), L::gather(p.vy, si) - L::gather(p.vy, j),
-            L::gather(p.vz, si) - L::gather(p.vz, j)};
+  T vw_j[4], w_j[4];  // vx, vy, vz, wx and wy, wz of j
+  L::template gather_rows4<PairParticleView::motion_stride>(p.motion_rows, j, vw_j);
+  L::template gather_rows4<PairParticleView::motion_stride>(p.motion_rows + 4, j, w_j);
+  kin.vr = {L::gather(p.vx, si) - vw_j[0], L::gather(p.vy, si) - vw_j[1], L::gather(p.vz, si) - vw_j[2]};
   kin.wi = {L::gather(p.wx, si), L::gather(p.wy, si), L::gather(p.wz, si)};
-  kin.wj = {L::gather(p.wx, j), L::gather(p.wy, j), L::gather(p.wz, j)};
+  kin.wj = {vw_j[3], w_j[0], w_j[1]};
   kin.cri = g.ri - half * kin.deltan;
   kin.crj = g.rj - half * kin.deltan;
   T cst[max_pair_constants];

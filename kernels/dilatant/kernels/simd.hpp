@@ -85,6 +85,11 @@ template <> struct Lanes<double> {
   static double gather(const double* base, const int32_t* index) { return base[*index]; }
   static SortedIndex sorted_index(const int32_t* index) { return {index}; }
   static double gather(const double* base, const SortedIndex& s) { return base[*s.index]; }
+  template <std::size_t Stride>
+  DILATANT_KERNEL static void gather_rows4(const double* rows, const int32_t* index, double (&out)[4]) {
+    const double* r = rows + Stride * static_cast<std::size_t>(*index);
+    out[0] = r[0], out[1] = r[1], out[2] = r[2], out[3] = r[3];
+  }
   static void scatter(double* base, const int32_t* index, double v) { base[*index] = v; }
   static unsigned bits(bool m) { return m ? 1u : 0u; }
   static unsigned compress_store(double* out, double v, unsigned mask) {
@@ -145,6 +150,52 @@ template <> struct Lanes<Batch> {
     if (s.window) return _mm512_permutexvar_pd(s.offset, _mm512_maskz_loadu_pd(s.span_mask, base + s.first));
 #endif
     return gather(base, s.index);
+  }
+  /// The first four doubles of row index[l] (rows of Stride doubles, 32-byte aligned)
+  /// as lane l of out[0..3]: one load per lane for four fields, then a transpose,
+  /// where four gathers would load four times per lane, from four cache lines.
+  template <std::size_t Stride>
+  DILATANT_KERNEL static void gather_rows4(const double* rows, const int32_t* index, Batch (&out)[4]) {
+    static_assert(Stride % 4 == 0, "rows of whole 32-byte groups");
+    auto row = [&](std::size_t l) { return rows + Stride * static_cast<std::size_t>(index[l]); };
+#if defined(__AVX512F__) && DILATANT_ROWS_HW_GATHER
+    const __m256i at = _mm256_mullo_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)),
+                                          _mm256_set1_epi32(static_cast<int32_t>(Stride)));
+    for (int f = 0; f < 4; ++f) out[f] = _mm512_i32gather_pd(at, rows + f, 8);
+#elif defined(__AVX512F__)
+    // Lanes (0, 2), (1, 3), (4, 6), (5, 7) side by side, so that after the in-lane
+    // unpacks each field's pairs sit in the 128-bit lanes one shuffle gathers in order.
+    auto two = [&](std::size_t a, std::size_t b) {
+      return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(row(a))), _mm256_load_pd(row(b)), 1);
+    };
+    const __m512d a0 = two(0, 2), a1 = two(1, 3), a2 = two(4, 6), a3 = two(5, 7);
+    const __m512d xz01 = _mm512_unpacklo_pd(a0, a1), yw01 = _mm512_unpackhi_pd(a0, a1);  // lanes 0-3
+    const __m512d xz45 = _mm512_unpacklo_pd(a2, a3), yw45 = _mm512_unpackhi_pd(a2, a3);  // lanes 4-7
+    out[0] = _mm512_shuffle_f64x2(xz01, xz45, 0x88);
+    out[1] = _mm512_shuffle_f64x2(yw01, yw45, 0x88);
+    out[2] = _mm512_shuffle_f64x2(xz01, xz45, 0xdd);
+    out[3] = _mm512_shuffle_f64x2(yw01, yw45, 0xdd);
+#elif defined(__AVX__)
+    const __m256d r0 = _mm256_load_pd(row(0)), r1 = _mm256_load_pd(row(1));
+    const __m256d r2 = _mm256_load_pd(row(2)), r3 = _mm256_load_pd(row(3));
+    const __m256d xz01 = _mm256_unpacklo_pd(r0, r1), yw01 = _mm256_unpackhi_pd(r0, r1);
+    const __m256d xz23 = _mm256_unpacklo_pd(r2, r3), yw23 = _mm256_unpackhi_pd(r2, r3);
+    out[0] = _mm256_permute2f128_pd(xz01, xz23, 0x20);
+    out[1] = _mm256_permute2f128_pd(yw01, yw23, 0x20);
+    out[2] = _mm256_permute2f128_pd(xz01, xz23, 0x31);
+    out[3] = _mm256_permute2f128_pd(yw01, yw23, 0x31);
+#elif defined(__SSE2__)
+    static_assert(width == 2, "SSE2 batches hold two doubles");
+    const __m128d xy0 = _mm_load_pd(row(0)), zw0 = _mm_load_pd(row(0) + 2);
+    const __m128d xy1 = _mm_load_pd(row(1)), zw1 = _mm_load_pd(row(1) + 2);
+    out[0] = _mm_unpacklo_pd(xy0, xy1), out[1] = _mm_unpackhi_pd(xy0, xy1);
+    out[2] = _mm_unpacklo_pd(zw0, zw1), out[3] = _mm_unpackhi_pd(zw0, zw1);
+#else
+    alignas(64) double v[4][width];
+    for (std::size_t l = 0; l < width; ++l)
+      for (std::size_t f = 0; f < 4; ++f) v[f][l] = row(l)[f];
+    for (std::size_t f = 0; f < 4; ++f) out[f] = Batch::load_aligned(v[f]);
+#endif
   }
   static void scatter(double* base, const int32_t* index, const Batch& v) {
 #if defined(__AVX512F__)

@@ -1,0 +1,12 @@
+#include "dilatant/engine/particle_rows.hpp"
+
+namespace dilatant {
+
+void ParticleRows::copy_all(const ParticleStore& p, Scheduler& sched) {
+  // The unused entries are zeroed once here and never written again.
+  positions_.assign(position_stride * p.size(), 0.0);
+  motions_.assign(motion_stride * p.size(), 0.0);
+  sched.for_chunks(p.size(), 4096, [&](std::size_t begin, std::size_t end) { copy(p, begin, end); });
+}
+
+}  // namespace dilatant
