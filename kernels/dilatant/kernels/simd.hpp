@@ -153,16 +153,15 @@ template <> struct Lanes<Batch> {
   }
   /// The first four doubles of row index[l] (rows of Stride doubles, 32-byte aligned)
   /// as lane l of out[0..3]: one load per lane for four fields, then a transpose,
-  /// where four gathers would load four times per lane, from four cache lines.
+  /// where four gathers would load four times per lane, from four cache lines. On
+  /// AVX-512 also faster than four vgatherdpd from the rows (measured on Zen 5: the
+  /// hopper 142 ms by transpose, 180 ms by gathers from the arrays; gathers from the
+  /// rows were slower still on the 7400 bed).
   template <std::size_t Stride>
   DILATANT_KERNEL static void gather_rows4(const double* rows, const int32_t* index, Batch (&out)[4]) {
     static_assert(Stride % 4 == 0, "rows of whole 32-byte groups");
     auto row = [&](std::size_t l) { return rows + Stride * static_cast<std::size_t>(index[l]); };
-#if defined(__AVX512F__) && DILATANT_ROWS_HW_GATHER
-    const __m256i at = _mm256_mullo_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)),
-                                          _mm256_set1_epi32(static_cast<int32_t>(Stride)));
-    for (int f = 0; f < 4; ++f) out[f] = _mm512_i32gather_pd(at, rows + f, 8);
-#elif defined(__AVX512F__)
+#if defined(__AVX512F__)
     // Lanes (0, 2), (1, 3), (4, 6), (5, 7) side by side, so that after the in-lane
     // unpacks each field's pairs sit in the 128-bit lanes one shuffle gathers in order.
     auto two = [&](std::size_t a, std::size_t b) {
