@@ -32,7 +32,8 @@ for name in files:
         continue
     for line_number, line in enumerate(text.splitlines(), 1):
         for cited in pattern.findall(line):
-            if cited in WRITTEN or cited.startswith(("$", "OUT/", "DOC_DIR/")):
+            # A written file under any directory (the campaign's <out>/<profile>/report.md).
+            if cited in WRITTEN or os.path.basename(cited) in WRITTEN or cited.startswith(("$", "OUT/", "DOC_DIR/")):
                 continue
             here = os.path.join(os.path.dirname(path), cited)
             if not (os.path.exists(os.path.join(root, cited)) or os.path.exists(here)):

@@ -89,16 +89,17 @@ TEST_F(ResumeSafety, ChangedPhysicsInConfigTomlIsRefused) {
 
 TEST(StopDuringSettling, SigtermEndsTheSettlingAtOnce) {
   ScratchDir dir;
-  // The default shear cell (7400 particles) settles for tens of seconds; a stop one
-  // second in must end it within the next chunk of 1000 steps (well under 10 s).
+  // The default shear cell (7400 particles) prepares its bed for several seconds (its
+  // own bed cache, so that it does prepare); a stop one second in must end it at once
+  // (the signal's default action before the run's handler is installed, or the
+  // settling's check within a chunk of 1000 steps: well under 10 s), leaving nothing.
   const auto start = std::chrono::steady_clock::now();
-  const Result r = run_command(dir, "timeout --preserve-status -s TERM 1 " + program_path("dilatant-shear-cell") +
-                                        " --quiet --out " + (dir / "run"));
+  const Result r = run_command(dir, "DILATANT_CACHE_DIR=" + (dir / "cache") + " timeout --preserve-status -s TERM 1 " +
+                                        program_path("dilatant-shear-cell") + " --quiet --out " + (dir / "run"));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.exit_code, 128 + 15) << r.err;
-  EXPECT_NE(r.err.find("stopped while settling the packing; nothing was written"), std::string::npos) << r.err;
   EXPECT_LT(seconds, 10.0);
-  EXPECT_FALSE(fs::exists(dir / "run/frames.h5"));
+  EXPECT_FALSE(fs::exists(dir / "run")) << "a stopped preparation leaves no output directory";
 }
 
 }  // namespace
