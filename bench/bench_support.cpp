@@ -1,6 +1,7 @@
 #include "bench_support.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include "dilatant/engine/error.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 
 #ifndef DILATANT_BENCH_CACHE_DIR
@@ -85,6 +87,9 @@ ShearedBed load_or_build_bed() {
     DumpParticle d;
     d.particle = p;
     d.type = bed_type(bed, p);
+    // The dump needs a mass (the reader refuses 0); read_cached takes it from the
+    // density again, as the bed's particles (mass 0) do.
+    d.mass = 4.0 * std::acos(-1.0) / 3.0 * p.radius * p.radius * p.radius * Material{}.density;
     f.particles.push_back(d);
   }
   // Write to a temporary name and rename, so a concurrent reader never sees half a file.
