@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -141,3 +142,28 @@ TEST_F(CheckpointValidation, TruncatedCheckpoint) {
 }
 
 }  // namespace
+
+namespace dilatant::test {
+namespace {
+
+// The writer sums the checkpoint piece by piece as it writes; the reader sums the whole
+// file at once. Pieces of every length from 0 to 17 bytes, so that words straddle them
+// at every offset: the sums must agree (and differ for a flipped byte).
+TEST(CheckpointChecksum, PiecesSumAsTheWhole) {
+  std::vector<char> bytes(1000);
+  for (std::size_t k = 0; k < bytes.size(); ++k) bytes[k] = static_cast<char>((k * 131 + 7) % 251);
+  const uint64_t whole = checkpoint_checksum(bytes.data(), bytes.size());
+  CheckpointChecksum pieces;
+  std::size_t at = 0;
+  for (std::size_t n = 0; at < bytes.size(); n = (n + 1) % 18) {
+    const std::size_t take = std::min(n, bytes.size() - at);
+    pieces.add(bytes.data() + at, take);
+    at += take;
+  }
+  EXPECT_EQ(pieces.value(), whole);
+  bytes[500] ^= 1;
+  EXPECT_NE(checkpoint_checksum(bytes.data(), bytes.size()), whole);
+}
+
+}  // namespace
+}  // namespace dilatant::test

@@ -17,20 +17,49 @@ namespace dilatant {
 
 /// 64-bit FNV-1a over 8-byte words (then the tail bytes): detects flipped bytes,
 /// truncation and swapped blocks; not a defence against a crafted file (the loaders'
-/// consistency checks are).
-inline uint64_t checkpoint_checksum(const char* data, std::size_t size) {
-  uint64_t h = 0xcbf29ce484222325ULL;
-  std::size_t k = 0;
-  for (; k + 8 <= size; k += 8) {
-    uint64_t w;
-    std::memcpy(&w, data + k, 8);
-    h = (h ^ w) * 0x100000001b3ULL;
-    h ^= h >> 29;
+/// consistency checks are). Fed piece by piece: the words run across the pieces.
+class CheckpointChecksum {
+ public:
+  void add(const char* data, std::size_t size) {
+    if (carried_ > 0) {  // complete the word the last piece began
+      const std::size_t take = size < 8 - carried_ ? size : 8 - carried_;
+      std::memcpy(carry_ + carried_, data, take);
+      carried_ += take, data += take, size -= take;
+      if (carried_ < 8) return;
+      mix_word(carry_);
+      carried_ = 0;
+    }
+    for (; size >= 8; data += 8, size -= 8) mix_word(data);
+    std::memcpy(carry_, data, size);
+    carried_ = size;
   }
-  for (; k < size; ++k) h = (h ^ static_cast<unsigned char>(data[k])) * 0x100000001b3ULL;
-  return h;
+  /// The sum of everything added (the bytes after the last whole word one by one).
+  uint64_t value() const {
+    uint64_t h = h_;
+    for (std::size_t k = 0; k < carried_; ++k) h = (h ^ static_cast<unsigned char>(carry_[k])) * 0x100000001b3ULL;
+    return h;
+  }
+
+ private:
+  void mix_word(const char* p) {
+    uint64_t w;
+    std::memcpy(&w, p, 8);
+    h_ = (h_ ^ w) * 0x100000001b3ULL;
+    h_ ^= h_ >> 29;
+  }
+  uint64_t h_ = 0xcbf29ce484222325ULL;
+  char carry_[8] = {};
+  std::size_t carried_ = 0;
+};
+
+inline uint64_t checkpoint_checksum(const char* data, std::size_t size) {
+  CheckpointChecksum sum;
+  sum.add(data, size);
+  return sum.value();
 }
 
+/// Writes straight to the file, summing as it goes (a copy of the whole checkpoint in
+/// memory cost a 38 MB copy and its page faults for the 53,125-particle hopper).
 class BinaryWriter {
  public:
   explicit BinaryWriter(const std::string& path) : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
@@ -45,21 +74,20 @@ class BinaryWriter {
     append(v.data(), v.size() * sizeof(v[0]));
   }
   void finish() {
-    const uint64_t sum = checkpoint_checksum(bytes_.data(), bytes_.size());
-    append(&sum, sizeof sum);
-    out_.write(bytes_.data(), static_cast<std::streamsize>(bytes_.size()));
+    const uint64_t sum = sum_.value();
+    out_.write(reinterpret_cast<const char*>(&sum), sizeof sum);
     out_.flush();
     if (!out_) throw SimulationError(path_ + ": writing the checkpoint failed (disk full?)");
   }
-
  private:
   void append(const void* p, std::size_t n) {
     const char* c = static_cast<const char*>(p);
-    bytes_.insert(bytes_.end(), c, c + n);
+    sum_.add(c, n);
+    out_.write(c, static_cast<std::streamsize>(n));
   }
   std::string path_;
   std::ofstream out_;
-  std::vector<char> bytes_;
+  CheckpointChecksum sum_;
 };
 
 class BinaryReader {
