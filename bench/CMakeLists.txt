@@ -25,3 +25,12 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/CMakeLists.txt)
   add_subdirectory(scenarios)
 endif()
+
+# One benchmark, once, under ctest: the benchmarks' bed cache is written and read back
+# (a dump the reader refuses, such as the masses of 0 it once held, fails here rather
+# than in a comparison run), and a pair pass runs. About 15 s when the cache is new.
+if(DILATANT_BUILD_TESTS)
+  add_test(NAME bench_smoke COMMAND dilatant_bench --benchmark_filter=^BM_PairKernel/hooke/simd/threads:1
+                                    --benchmark_min_time=0.01)
+  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 600)
+endif()
