@@ -160,6 +160,7 @@ TEST(CheckpointChecksum, PiecesSumAsTheWhole) {
     pieces.add(bytes.data() + at, take);
     at += take;
   }
+  pieces.add(nullptr, 0);  // an empty array's data() may be null
   EXPECT_EQ(pieces.value(), whole);
   bytes[500] ^= 1;
   EXPECT_NE(checkpoint_checksum(bytes.data(), bytes.size()), whole);

@@ -21,6 +21,7 @@ namespace dilatant {
 class CheckpointChecksum {
  public:
   void add(const char* data, std::size_t size) {
+    if (size == 0) return;  // data may be null then (an empty array), and memcpy must not see it
     if (carried_ > 0) {  // complete the word the last piece began
       const std::size_t take = size < 8 - carried_ ? size : 8 - carried_;
       std::memcpy(carry_ + carried_, data, take);
