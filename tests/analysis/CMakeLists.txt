@@ -15,7 +15,7 @@ target_link_libraries(dilatant_analysis_tests PRIVATE dilatant_analysis nlohmann
                                                dilatant_warnings)
 target_include_directories(dilatant_analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dilatant_analysis_tests PRIVATE DILATANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(dilatant_analysis_tests)
+gtest_discover_tests(dilatant_analysis_tests DISCOVERY_TIMEOUT ${discovery_timeout})
 
 # Runs the executable (and the plot script when matplotlib is there).
 add_executable(dilatant_analysis_cli_tests cli_test.cpp)
@@ -23,10 +23,11 @@ target_link_libraries(dilatant_analysis_cli_tests PRIVATE dilatant_analysis GTes
 target_include_directories(dilatant_analysis_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dilatant_analysis_cli_tests PRIVATE DILATANT_ANALYZE="$<TARGET_FILE:dilatant-analyze>")
 add_dependencies(dilatant_analysis_cli_tests dilatant-analyze)
-gtest_discover_tests(dilatant_analysis_cli_tests)
+gtest_discover_tests(dilatant_analysis_cli_tests DISCOVERY_TIMEOUT ${discovery_timeout})
 
+dilatant_timeout(plot_timeout 60)
 # The figures show each fit's status (skipped, exit 77, without matplotlib).
 add_test(NAME analysis_plot_status
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_status_test.py
                  ${PROJECT_SOURCE_DIR}/analysis/plot_profiles.py ${CMAKE_CURRENT_BINARY_DIR}/plot_status_out)
-set_tests_properties(analysis_plot_status PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+set_tests_properties(analysis_plot_status PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${plot_timeout})

@@ -10,4 +10,4 @@ else()
 endif()
 # viewer_datasets_test reads io's private header viewer_datasets.hpp.
 target_include_directories(dilatant_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/io/src)
-gtest_discover_tests(dilatant_io_tests)
+gtest_discover_tests(dilatant_io_tests DISCOVERY_TIMEOUT ${discovery_timeout})

@@ -13,10 +13,11 @@ endforeach()
 
 # The install and the exported CMake package, used from outside the tree (a few seconds:
 # the consumer's one file is compiled without optimisation).
+dilatant_timeout(packaging_timeout 300)
 add_test(NAME packaging_install_and_consume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/work)
-set_tests_properties(packaging_install_and_consume PROPERTIES TIMEOUT 300)
+set_tests_properties(packaging_install_and_consume PROPERTIES TIMEOUT ${packaging_timeout})
 
 # A tree without git (a release tarball): the describe is "unknown", not an error.
 set(no_git ${CMAKE_CURRENT_BINARY_DIR}/no-git)

@@ -8,6 +8,7 @@ add_test(NAME python_plot_profiles
 set_tests_properties(python_plot_profiles PROPERTIES SKIP_RETURN_CODE 77)
 
 set(small_run ${CMAKE_CURRENT_BINARY_DIR}/small-run)
+dilatant_timeout(python_timeout 300)
 add_test(NAME python_small_run
          COMMAND bash -c "rm -rf '${small_run}' && \
 '$<TARGET_FILE:dilatant-shear-cell>' --out '${small_run}/cell' --set particles.count=400 \
@@ -22,7 +23,7 @@ add_test(NAME python_frames_module
          COMMAND ${DILATANT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/frames_module_test.py
                  ${PROJECT_BINARY_DIR}/share/dilatant/python ${small_run}/cell ${small_run}/analysis)
 set_tests_properties(python_xdmf_sidecar python_frames_module PROPERTIES
-                     FIXTURES_REQUIRED small_run SKIP_RETURN_CODE 77 TIMEOUT 300)
+                     FIXTURES_REQUIRED small_run SKIP_RETURN_CODE 77 TIMEOUT ${python_timeout})
 
 add_test(NAME doc_references
          COMMAND ${DILATANT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/doc_references_test.py ${PROJECT_SOURCE_DIR})

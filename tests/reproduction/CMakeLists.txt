@@ -2,6 +2,9 @@
 # this build. Python: Debian's /usr/bin/python3 with numpy; Snakemake: Debian's snakemake.
 set(repro_python /usr/bin/python3)
 set(repro_dir ${CMAKE_CURRENT_BINARY_DIR})
+dilatant_timeout(timeout_120 120)
+dilatant_timeout(timeout_600 600)
+dilatant_timeout(timeout_900 900)
 
 # Unit tests of the Python parts: steady-state tests, block bootstrap, fits, stored checkpoint.
 add_test(NAME reproduction_workflow_unit COMMAND ${repro_python} ${CMAKE_CURRENT_SOURCE_DIR}/workflow_test.py)
@@ -17,14 +20,14 @@ add_test(NAME reproduction_dry_run_study_slurm
          COMMAND ${repro_python} ${CMAKE_CURRENT_SOURCE_DIR}/dry_run_test.py study ${CMAKE_BINARY_DIR}
                  ${repro_dir}/dry-study-slurm --slurm)
 set_tests_properties(reproduction_dry_run_quick reproduction_dry_run_short reproduction_dry_run_study
-                     reproduction_dry_run_study_slurm PROPERTIES TIMEOUT 120 LABELS "reproduction")
+                     reproduction_dry_run_study_slurm PROPERTIES TIMEOUT ${timeout_120} LABELS "reproduction")
 
 # A run stopped by SIGTERM continues from its stored checkpoint on a fresh work
 # directory with the uninterrupted run's results, byte for byte; a run in a Slurm job stops
 # at its limit. Three quick cells, about 60 s of CPU (40 s on a quiet machine).
 add_test(NAME reproduction_resume
          COMMAND ${repro_python} ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.py ${CMAKE_BINARY_DIR} ${repro_dir}/resume)
-set_tests_properties(reproduction_resume PROPERTIES TIMEOUT 600 LABELS "slow;reproduction")
+set_tests_properties(reproduction_resume PROPERTIES TIMEOUT ${timeout_600} LABELS "slow;reproduction")
 
 # The quick profile for real through Snakemake (reproduction/run.sh --quick), from scratch:
 # every geometry, the analysis, the block fits, the figures and the report; then the
@@ -44,5 +47,5 @@ bash '${PROJECT_SOURCE_DIR}/reproduction/run.sh' --quick --no-build --build-dir 
 ${repro_python} '${CMAKE_CURRENT_SOURCE_DIR}/quick_check.py' --fresh '${repro_dir}/quick/fresh/work' \
 '${repro_dir}/quick/fresh/results'")
 # The bed cache is the test's own, not ~/.cache/dilatant (a rerun reuses its beds).
-set_tests_properties(reproduction_quick PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS "slow;reproduction"
+set_tests_properties(reproduction_quick PROPERTIES TIMEOUT ${timeout_900} RUN_SERIAL TRUE LABELS "slow;reproduction"
                      ENVIRONMENT "DILATANT_CACHE_DIR=${repro_dir}/quick-cache")

@@ -12,4 +12,5 @@ target_compile_definitions(scenario_tests PRIVATE
   DILATANT_BIN_DIR="$<TARGET_FILE_DIR:dilatant-shear-cell>"
   DILATANT_ANALYZE="$<TARGET_FILE:dilatant-analyze>"
   DILATANT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
-gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)
+dilatant_timeout(scenario_timeout 180)
+gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT ${discovery_timeout} PROPERTIES TIMEOUT ${scenario_timeout})
