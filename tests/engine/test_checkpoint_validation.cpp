@@ -165,5 +165,21 @@ TEST(CheckpointChecksum, PiecesSumAsTheWhole) {
   EXPECT_NE(checkpoint_checksum(bytes.data(), bytes.size()), whole);
 }
 
+// An empty array (a run with no contacts yet) is saved from data() == nullptr: adding
+// nothing from a null pointer leaves the sum as it was, without touching the pointer
+// (undefined behaviour before; scripts/sanitize.sh's UBSan reported it).
+TEST(CheckpointChecksum, EmptyPieceFromNullAddsNothing) {
+  const char bytes[11] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+  CheckpointChecksum sum;
+  sum.add(nullptr, 0);
+  sum.add(bytes, 3);  // a word begun: the carried bytes must stay as they are
+  sum.add(nullptr, 0);
+  sum.add(bytes + 3, 8);
+  sum.add(nullptr, 0);
+  EXPECT_EQ(sum.value(), checkpoint_checksum(bytes, sizeof bytes));
+  std::vector<double> empty;
+  EXPECT_EQ(CheckpointChecksum().value(), checkpoint_checksum(reinterpret_cast<const char*>(empty.data()), 0));
+}
+
 }  // namespace
 }  // namespace dilatant::test

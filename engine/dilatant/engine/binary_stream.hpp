@@ -21,6 +21,9 @@ namespace dilatant {
 class CheckpointChecksum {
  public:
   void add(const char* data, std::size_t size) {
+    // An empty array's data() may be null, and memcpy from null is undefined even for
+    // 0 bytes (UBSan: "null pointer passed as argument 2").
+    if (size == 0) return;
     if (carried_ > 0) {  // complete the word the last piece began
       const std::size_t take = size < 8 - carried_ ? size : 8 - carried_;
       std::memcpy(carry_ + carried_, data, take);
