@@ -3,9 +3,12 @@
 namespace dilatant {
 
 void ParticleRows::copy_all(const ParticleStore& p, Scheduler& sched) {
-  // The unused entries are zeroed once here and never written again.
-  positions_.assign(position_stride * p.size(), 0.0);
-  motions_.assign(motion_stride * p.size(), 0.0);
+  // Zeroed only when sized anew: the unused entries are never written after that, and
+  // copy() overwrites the rest (a run starts with this: one pass, not two).
+  if (positions_.size() != position_stride * p.size()) {
+    positions_.assign(position_stride * p.size(), 0.0);
+    motions_.assign(motion_stride * p.size(), 0.0);
+  }
   sched.for_chunks(p.size(), 4096, [&](std::size_t begin, std::size_t end) { copy(p, begin, end); });
 }
 
