@@ -20,7 +20,7 @@ CarriedHistories PairContacts::touching_histories(const NeighborList& nl, const 
       const auto a = static_cast<std::size_t>(nl.i()[k]), b = static_cast<std::size_t>(nl.j()[k]);
       CarriedHistory h{p.id[a], p.id[b], shear(k), shear_j(k), {}};
       for (int q = 0; q < max_pair_constants; ++q) {
-        const AlignedVector<double>& c = constants_[static_cast<std::size_t>(q)];
+        const UninitializedVector<double>& c = constants_[static_cast<std::size_t>(q)];
         h.constants[q] = c.empty() ? 0.0 : c[k];  // a law uses the first constant_count
       }
       out.push_back(h);
@@ -114,12 +114,12 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
                                       const ForceSettings& s, Scheduler& sched) {
   // The previous slots' state, merged from and then released (kept, it would double
   // the per-slot state between rebuilds).
-  AlignedVector<double> old_constants[max_pair_constants];
+  UninitializedVector<double> old_constants[max_pair_constants];
   for (int c = 0; c < max_pair_constants; ++c) old_constants[c].swap(constants_[c]);
-  AlignedVector<double> old_shear_x, old_shear_y, old_shear_z, old_shear_jx, old_shear_jy, old_shear_jz;
+  UninitializedVector<double> old_shear_x, old_shear_y, old_shear_z, old_shear_jx, old_shear_jy, old_shear_jz;
   old_shear_x.swap(shear_x_), old_shear_y.swap(shear_y_), old_shear_z.swap(shear_z_);
   old_shear_jx.swap(shear_jx_), old_shear_jy.swap(shear_jy_), old_shear_jz.swap(shear_jz_);
-  AlignedVector<uint8_t> old_flag;
+  UninitializedVector<uint8_t> old_flag;
   old_flag.swap(flag_);
   const int constant_count = size_state(nl.pair_count(), s);
   const PairParticleView pv = particle_view(p, rows);

@@ -139,21 +139,21 @@ class PairContacts {
   int material_count_ = 0;
   // Per slot: state that persists between steps. constants_ are valid for slots that
   // have touched since the last rebuild (or were carried over as touching).
-  AlignedVector<double> constants_[max_pair_constants];
-  AlignedVector<double> friction_;
-  AlignedVector<double> shear_x_, shear_y_, shear_z_;
+  UninitializedVector<double> constants_[max_pair_constants];
+  UninitializedVector<double> friction_;
+  UninitializedVector<double> shear_x_, shear_y_, shear_z_;
   // j's side of the history (PairStateView::shear_jx): -shear except for pairs that
   // cross a periodic boundary, which LIGGGHTS evaluates from each side.
-  AlignedVector<double> shear_jx_, shear_jy_, shear_jz_;  // empty unless two-sided
+  UninitializedVector<double> shear_jx_, shear_jy_, shear_jz_;  // empty unless two-sided
   bool two_sided_ = false;  // ForceSettings::two_sided_periodic_pairs, as of the last sizing
-  AlignedVector<uint8_t> flag_;
-  AlignedVector<double> force_x_, force_y_, force_z_;  // on i, while touching (for output)
+  UninitializedVector<uint8_t> flag_;
+  UninitializedVector<double> force_x_, force_y_, force_z_;  // on i, while touching (for output)
   // What particle j receives from pairs of earlier tasks, in the neighbour list's
   // column order so that a particle's entries are contiguous; zero while not touching.
   struct JSide {
     double force[3], torque[3];
   };
-  AlignedVector<JSide> j_side_;
+  UninitializedVector<JSide> j_side_;
   int64_t too_deep_ = -1;
 };
 
