@@ -18,7 +18,7 @@ void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell
     lo[a] = domain.lo_of(a);
     periodic_[a] = domain.periodic[a];
   }
-  if (dims_ != old_dims || periodic_ != old_periodic) tabulate_neighbours();
+  if (dims_ != old_dims || periodic_ != old_periodic) tabulate_runs();
   const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
   particle_cell_.resize(n);
   const double* coord[3] = {p.x.data(), p.y.data(), p.z.data()};
@@ -38,17 +38,27 @@ void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell
   sorted_.resize(n);
   std::vector<std::size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) sorted_[fill[particle_cell_[i]]++] = static_cast<int64_t>(i);
+  largest_index_.resize(cells);
+  for (std::size_t c = 0; c < cells; ++c)  // a cell lists its particles in increasing order
+    largest_index_[c] = cell_start_[c + 1] > cell_start_[c] ? static_cast<int32_t>(sorted_[cell_start_[c + 1] - 1]) : -1;
 }
 
-void CellGrid::tabulate_neighbours() {
+void CellGrid::tabulate_runs() {
   const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
-  neighbours_.assign(27 * cells, 0);
-  neighbour_count_.assign(cells, 0);
+  run_start_.assign(cells + 1, 0);
+  runs_.clear();
+  runs_.reserve(9 * cells);
   std::array<std::size_t, 27> list{};
   for (std::size_t c = 0; c < cells; ++c) {
     const int n = neighbour_cells(c, list);
-    neighbour_count_[c] = static_cast<uint8_t>(n);
-    for (int k = 0; k < n; ++k) neighbours_[27 * c + static_cast<std::size_t>(k)] = static_cast<int32_t>(list[static_cast<std::size_t>(k)]);
+    for (int k = 0; k < n; ++k) {
+      const auto cell = static_cast<int32_t>(list[static_cast<std::size_t>(k)]);
+      if (k > 0 && cell == runs_.back().last + 1)
+        runs_.back().last = cell;
+      else
+        runs_.push_back({cell, cell});
+    }
+    run_start_[c + 1] = static_cast<uint32_t>(runs_.size());
   }
 }
 

@@ -82,19 +82,15 @@ void NeighborList::find_partners(const ParticleStore& p, const Domain& domain, c
       const Batch ix(box.inverse[0]), iy(box.inverse[1]), iz(box.inverse[2]);
       // Adjacent cells with consecutive indices (x neighbours) hold one contiguous run
       // of candidates: 9 runs instead of 27 cells, and fuller batches.
-      const int32_t* cells_end = grid.neighbours_end(cell);
-      for (const int32_t* c = grid.neighbours_begin(cell); c != cells_end;) {
-        const int32_t* run_end = c + 1;
-        while (run_end != cells_end && *run_end == run_end[-1] + 1) ++run_end;
-        const std::size_t last = grid.first_of(static_cast<std::size_t>(run_end[-1]) + 1);
+      const auto ai = static_cast<int32_t>(a);
+      for (const CellGrid::Run* run = grid.runs_begin(cell); run != grid.runs_end(cell); ++run) {
         // The run's leading cells whose particles all come before a hold no partner
-        // (j > a): a cell lists its particles in increasing index order, so its last
-        // is its largest. In a store sorted by cell, that is about half the stencil.
-        while (c != run_end && (grid.particles_in(static_cast<std::size_t>(*c)) == 0 ||
-                                bindex[grid.first_of(static_cast<std::size_t>(*c) + 1) - 1] <= static_cast<int32_t>(a)))
-          ++c;
-        const std::size_t start = c == run_end ? last : grid.first_of(static_cast<std::size_t>(*c));
-        c = run_end;
+        // (j > a). In a store sorted by cell, that is about half the stencil.
+        int32_t c = run->first;
+        while (c <= run->last && grid.largest_index(static_cast<std::size_t>(c)) <= ai) ++c;
+        if (c > run->last) continue;
+        const std::size_t start = grid.first_of(static_cast<std::size_t>(c));
+        const std::size_t last = grid.first_of(static_cast<std::size_t>(run->last) + 1);
         for (std::size_t m = start; m < last; m += width) {
           Batch dx = xa - Batch::load_unaligned(&bx[m]);
           Batch dy = ya - Batch::load_unaligned(&by[m]);
@@ -110,7 +106,13 @@ void NeighborList::find_partners(const ParticleStore& p, const Domain& domain, c
         }
       }
       // Rows sorted by j: a canonical order that does not depend on the cell layout.
-      std::sort(row, row + found);
+      // Found in cell order, which follows index order in a sorted store: for the
+      // short rows of a granular packing, insertion sort is about linear.
+      if (found > 32)
+        std::sort(row, row + found);
+      else
+        for (std::size_t q = 1; q < found; ++q)
+          for (std::size_t r = q; r > 0 && row[r] < row[r - 1]; --r) std::swap(row[r], row[r - 1]);
       out.insert(out.end(), row, row + found);
       count[a + 1] = static_cast<int64_t>(found);
     }

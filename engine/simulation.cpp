@@ -162,8 +162,9 @@ void Simulation::check_positions_near_domain(const std::string& context) const {
 }
 
 void Simulation::check_cell_count() const {
-  // The cell grid's neighbour table costs about 250 bytes a cell: a box far larger
-  // than its particles need (1 m for 0.8 mm grains) would ask for terabytes.
+  // The cell grid's tables (offsets, runs of adjacent cells, largest index) cost
+  // about 100 bytes a cell: a box far larger than its particles need (1 m for
+  // 0.8 mm grains) would ask for terabytes.
   const double rmax = *std::max_element(store_.radius.begin(), store_.radius.end());
   const double width = 2 * rmax + settings_.skin;
   double cells = 1;

@@ -24,9 +24,17 @@ class CellGrid {
   /// Cell c's particles stand at positions [first_of(c), first_of(c + 1)) of cell_order().
   std::size_t first_of(std::size_t c) const { return cell_start_[c]; }
   std::size_t particles_in(std::size_t c) const { return cell_start_[c + 1] - cell_start_[c]; }
-  /// The distinct cells adjacent to c (itself included, at most 27), ascending.
-  const int32_t* neighbours_begin(std::size_t c) const { return neighbours_.data() + 27 * c; }
-  const int32_t* neighbours_end(std::size_t c) const { return neighbours_.data() + 27 * c + neighbour_count_[c]; }
+  /// Consecutive cell indices [first, last]: their particles stand contiguously in
+  /// cell_order(), so a search reads them as one run.
+  struct Run {
+    int32_t first, last;
+  };
+  /// The distinct cells adjacent to c (itself included, at most 27), ascending, as
+  /// runs of consecutive indices (x neighbours: about 9 runs).
+  const Run* runs_begin(std::size_t c) const { return runs_.data() + run_start_[c]; }
+  const Run* runs_end(std::size_t c) const { return runs_.data() + run_start_[c + 1]; }
+  /// The largest particle index in cell c, -1 for an empty cell.
+  int32_t largest_index(std::size_t c) const { return largest_index_[c]; }
   /// The grid's geometry: cells per axis, the lower corner and the cell edge (m)
   /// along axis a. Cell (kx, ky, kz) is index (kz * dims[1] + ky) * dims[0] + kx.
   const std::array<int, 3>& dims() const { return dims_; }
@@ -37,12 +45,13 @@ class CellGrid {
 
  private:
   int neighbour_cells(std::size_t c, std::array<std::size_t, 27>& out) const;
-  void tabulate_neighbours();
+  void tabulate_runs();
 
   std::array<int, 3> dims_{0, 0, 0};
   std::array<double, 3> lo_{0, 0, 0}, width_{0, 0, 0};
-  std::vector<int32_t> neighbours_;      // 27 slots per cell, neighbour_count_ used
-  std::vector<uint8_t> neighbour_count_;
+  std::vector<uint32_t> run_start_;  // per cell + 1, into runs_
+  std::vector<Run> runs_;
+  std::vector<int32_t> largest_index_;  // per cell
   std::array<bool, 3> periodic_{false, false, false};
   std::vector<std::size_t> particle_cell_;
   std::vector<std::size_t> cell_start_;
