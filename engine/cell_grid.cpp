@@ -6,6 +6,11 @@
 namespace dilatant {
 
 void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell) {
+  Scheduler serial(1);
+  bin(p, domain, min_cell, serial);
+}
+
+void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell, Scheduler& s) {
   const std::size_t n = p.size();
   std::array<double, 3>& lo = lo_;
   std::array<double, 3>& width = width_;
@@ -22,16 +27,18 @@ void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell
   const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
   particle_cell_.resize(n);
   const double* coord[3] = {p.x.data(), p.y.data(), p.z.data()};
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t c = 0;
-    for (int a = 2; a >= 0; --a) {
-      // Bounded axes clamp: a particle slightly outside still finds its neighbours.
-      int k = static_cast<int>(std::floor((coord[a][i] - lo[a]) / width[a]));
-      k = std::clamp(k, 0, dims_[a] - 1);
-      c = c * static_cast<std::size_t>(dims_[a]) + static_cast<std::size_t>(k);
+  s.for_chunks(n, 4096, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      std::size_t c = 0;
+      for (int a = 2; a >= 0; --a) {
+        // Bounded axes clamp: a particle slightly outside still finds its neighbours.
+        int k = static_cast<int>(std::floor((coord[a][i] - lo[a]) / width[a]));
+        k = std::clamp(k, 0, dims_[a] - 1);
+        c = c * static_cast<std::size_t>(dims_[a]) + static_cast<std::size_t>(k);
+      }
+      particle_cell_[i] = c;  // x fastest
     }
-    particle_cell_[i] = c;  // x fastest
-  }
+  });
   cell_start_.assign(cells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) ++cell_start_[particle_cell_[i] + 1];
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];

@@ -191,7 +191,10 @@ bool NeighborList::moved_after_block_check(const ParticleStore& p, const std::ve
     const double d2 = dx * dx + dy * dy + dz * dz;
     moved |= !(d2 <= 0.25 * skin_ * skin_);  // NaN: moved
     double& bound = block_bound_[a / check_block];
-    bound = std::max(bound, std::sqrt(d2) * (1 + 1e-12));  // NaN leaves it: moved is set
+    // The sqrt only where it can raise the bound (the margin covers the rounding of
+    // bound * bound): the same bounds, and most particles skip it.
+    if (d2 * (1 + 1e-11) > bound * bound)
+      bound = std::max(bound, std::sqrt(d2) * (1 + 1e-12));  // NaN leaves it: moved is set
   }
   return moved;
 }

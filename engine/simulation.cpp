@@ -181,7 +181,7 @@ void Simulation::check_cell_count() const {
 
 void Simulation::bin_grid() {
   const double rmax = store_.size() ? *std::max_element(store_.radius.begin(), store_.radius.end()) : 0.0;
-  grid_.bin(store_, domain_, 2 * rmax + settings_.skin);
+  grid_.bin(store_, domain_, 2 * rmax + settings_.skin, scheduler_);
 }
 
 bool Simulation::compute_forces(ForcePass pass, bool kinematic_drift_deferred) {

@@ -8,12 +8,16 @@
 
 #include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/scheduler.hpp"
 
 namespace dilatant {
 
 class CellGrid {
  public:
-  /// Bins all particles; `min_cell` is the smallest allowed cell edge (m).
+  /// Bins all particles; `min_cell` is the smallest allowed cell edge (m). The
+  /// cell of each particle is found in parallel chunks; the sort by cell is serial.
+  void bin(const ParticleStore& p, const Domain& domain, double min_cell, Scheduler& s);
+  /// The same on one thread (tests, tools).
   void bin(const ParticleStore& p, const Domain& domain, double min_cell);
 
   std::size_t cell_count() const { return cell_start_.size() - 1; }

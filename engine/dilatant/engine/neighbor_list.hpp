@@ -19,7 +19,7 @@ namespace dilatant {
 class NeighborList {
  public:
   /// Particles per build task; fixed so that the list is the same for any thread count.
-  static constexpr std::size_t chunk = 512;        // particles per task of the build
+  static constexpr std::size_t chunk = 128;        // particles per task of the build
 
   /// Builds the list for the particles as binned in `grid` (pair if |x_ij| <= r_i + r_j + skin).
   void build(const ParticleStore& p, const Domain& domain, const CellGrid& grid, double skin, Scheduler& s);
