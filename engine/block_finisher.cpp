@@ -15,7 +15,7 @@ void BlockFinisher::add_remote_pair_forces(std::size_t begin, std::size_t end) c
   }
 }
 
-bool BlockFinisher::operator()(std::size_t begin, std::size_t end, bool shared) const {
+void BlockFinisher::operator()(std::size_t begin, std::size_t end, bool shared) const {
   // Only a shared block can hold a particle that receives from an earlier task.
   if (shared) add_remote_pair_forces(begin, end);
   const Vec3d& g = p_.gravity;
@@ -26,18 +26,18 @@ bool BlockFinisher::operator()(std::size_t begin, std::size_t end, bool shared) 
     p_.wall_contacts.apply(p_.walls, p_.settings, p_.store, begin, end, update_history, record);
   }
   switch (pass_) {
-    case ForcePass::setup: return false;
-    case ForcePass::last_step: kick(p_.store, p_.kick_v, p_.kick_w, begin, end); return false;
+    case ForcePass::setup: return;
+    case ForcePass::last_step: kick(p_.store, p_.kick_v, p_.kick_w, begin, end); return;
     case ForcePass::within_run: break;
   }
   // This step's last half kick and the next step's first use the same force: one
   // loop, the same two additions. Then the next step's drift and skin check.
   kick<true>(p_.store, p_.kick_v, p_.kick_w, begin, end);
   const double dt = p_.settings.timestep;
-  const double step =
+  const DisplacementBound step =
       kinematic_drift_deferred_ ? drift_free(p_.store, dt, begin, end) : drift(p_.store, dt, begin, end);
   p_.rows.copy(p_.store, begin, end);  // deferred kinematic ones again when they drift
-  return p_.neighbors.moved_in_block(p_.store, begin, end, step);
+  p_.neighbors.widen_block(begin, step);
 }
 
 }  // namespace dilatant

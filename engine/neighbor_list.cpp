@@ -159,56 +159,113 @@ void NeighborList::keep_build_positions(const ParticleStore& p, Scheduler& s) {
   s.for_chunks(n, chunk, [&](std::size_t begin, std::size_t end) {
     for (std::size_t a = begin; a < end; ++a) x0_[a] = p.x[a], y0_[a] = p.y[a], z0_[a] = p.z[a];
   });
-  block_bound_.assign((n + check_block - 1) / check_block, 0.0);
+  block_bound_.assign((n + check_block - 1) / check_block, DisplacementBound{{0, 0, 0}, {0, 0, 0}, 0});
 }
 
-bool NeighborList::moved_in_block(const ParticleStore& p, std::size_t begin, std::size_t end, double step) {
-  if (x0_.size() != p.size()) return true;
-  double& bound = block_bound_[begin / check_block];
-  // NaN in `step` goes on to the measurement, which reports it as moved.
-  const double grown = bound + step;
-  const double half_skin = 0.5 * skin_;
-  if (grown < half_skin * (1 - 1e-9)) {  // margin: the measurement's own rounding
-    bound = grown;
-    return false;
-  }
-  const double d2 = largest_displacement_sq(p, begin, end);
-  bound = std::sqrt(d2) * (1 + 1e-12);  // NaN stays NaN: measured again next step
-  return !(d2 <= 0.25 * skin_ * skin_);
+void NeighborList::widen_block(std::size_t begin, const DisplacementBound& step) {
+  const std::size_t k = begin / check_block;
+  if (k >= block_bound_.size()) return;  // not built for these particles: needs_rebuild says so
+  DisplacementBound& b = block_bound_[k];
+  for (int a = 0; a < 3; ++a) b.lo[a] += step.lo[a], b.hi[a] += step.hi[a];
+  b.length += step.length;  // NaN stays NaN until measured
 }
 
-bool NeighborList::moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const {
-  if (x0_.size() != p.size()) return true;
-  // Written so that NaN also triggers a rebuild, where the health check reports it.
-  return !(largest_displacement_sq(p, begin, end) <= 0.25 * skin_ * skin_);  // (skin/2)^2
-}
-
-bool NeighborList::moved_after_block_check(const ParticleStore& p, const std::vector<std::size_t>& indices) {
-  if (x0_.size() != p.size()) return true;
-  bool moved = false;
-  for (std::size_t a : indices) {
-    const double dx = p.x[a] - x0_[a], dy = p.y[a] - y0_[a], dz = p.z[a] - z0_[a];
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    moved |= !(d2 <= 0.25 * skin_ * skin_);  // NaN: moved
-    double& bound = block_bound_[a / check_block];
+void NeighborList::include_displacements(const ParticleStore& p, const std::vector<std::size_t>& indices) {
+  if (x0_.size() != p.size()) return;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t n : indices) {
+    const double d[3] = {p.x[n] - x0_[n], p.y[n] - y0_[n], p.z[n] - z0_[n]};
+    const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    DisplacementBound& b = block_bound_[n / check_block];
+    if (d2 != d2) {
+      b = {{nan, nan, nan}, {nan, nan, nan}, nan};  // measured at the next check, which reports it
+      continue;
+    }
+    for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], d[a]), b.hi[a] = std::max(b.hi[a], d[a]);
     // The sqrt only where it can raise the bound (the margin covers the rounding of
-    // bound * bound): the same bounds, and most particles skip it.
-    if (d2 * (1 + 1e-11) > bound * bound)
-      bound = std::max(bound, std::sqrt(d2) * (1 + 1e-12));  // NaN leaves it: moved is set
+    // length * length).
+    if (d2 * (1 + 1e-11) > b.length * b.length) b.length = std::max(b.length, std::sqrt(d2) * (1 + 1e-12));
   }
-  return moved;
 }
 
-double NeighborList::largest_displacement_sq(const ParticleStore& p, std::size_t begin, std::size_t end) const {
-  double largest = 0;
-  bool nan = false;
-  for (std::size_t a = begin; a < end; ++a) {
-    const double dx = p.x[a] - x0_[a], dy = p.y[a] - y0_[a], dz = p.z[a] - z0_[a];
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    nan |= d2 != d2;
-    largest = std::max(largest, d2);
+bool NeighborList::both_fail(const Displacements& d, double margin) const {
+  // Written so that NaN fails both: the rebuild's health check then reports it.
+  const double skin_sq = skin_ * skin_;
+  const bool half_skin_holds = d.length_sq <= 0.25 * skin_sq * (1 - margin);  // (a)
+  double range_sq = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double range = std::max(0.0, d.hi[a]) - std::min(0.0, d.lo[a]);
+    range_sq += range * range;
   }
-  return nan ? std::numeric_limits<double>::quiet_NaN() : largest;
+  const bool ranges_hold = rule_ == SkinRule::half_skin_or_ranges && range_sq <= skin_sq * (1 - margin);  // (b)
+  return !(half_skin_holds || ranges_hold);
+}
+
+NeighborList::Displacements NeighborList::measure(const ParticleStore& p, std::size_t begin, std::size_t end) const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Displacements m{{inf, inf, inf}, {-inf, -inf, -inf}, 0};
+  bool nan = false;
+  for (std::size_t n = begin; n < end; ++n) {
+    const double d[3] = {p.x[n] - x0_[n], p.y[n] - y0_[n], p.z[n] - z0_[n]};
+    const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    nan |= d2 != d2;
+    m.length_sq = std::max(m.length_sq, d2);
+    for (int a = 0; a < 3; ++a) m.lo[a] = std::min(m.lo[a], d[a]), m.hi[a] = std::max(m.hi[a], d[a]);
+  }
+  if (nan) {
+    const double q = std::numeric_limits<double>::quiet_NaN();
+    m = {{q, q, q}, {q, q, q}, q};
+  }
+  return m;
+}
+
+bool NeighborList::needs_rebuild(const ParticleStore& p, Scheduler& s) {
+  if (x0_.size() != p.size()) return true;
+  const std::size_t blocks = block_bound_.size();
+  // The bounds, joined: 0 is in every range (condition (b)).
+  Displacements joined{{0, 0, 0}, {0, 0, 0}, 0};
+  double length = 0;
+  bool nan = false;
+  for (const DisplacementBound& b : block_bound_) {
+    for (int a = 0; a < 3; ++a) {
+      nan |= !(b.lo[a] == b.lo[a] && b.hi[a] == b.hi[a]);
+      joined.lo[a] = std::min(joined.lo[a], b.lo[a]), joined.hi[a] = std::max(joined.hi[a], b.hi[a]);
+    }
+    nan |= b.length != b.length;
+    length = std::max(length, b.length);
+  }
+  joined.length_sq = length * length;
+  // Margin: the rounding of the sums above, so that the bounds never answer
+  // differently from the measurement.
+  if (!nan && !both_fail(joined, 1e-9)) return false;
+
+  // Undecided: measure every block, which also makes the bounds exact again.
+  std::vector<Displacements> measured(blocks);
+  const std::size_t n = p.size();
+  s.for_chunks(blocks, 16, [&](std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k < last; ++k) {
+      const Displacements m = measure(p, k * check_block, std::min(n, (k + 1) * check_block));
+      measured[k] = m;
+      block_bound_[k] = {{m.lo[0], m.lo[1], m.lo[2]}, {m.hi[0], m.hi[1], m.hi[2]}, std::sqrt(m.length_sq) * (1 + 1e-12)};
+    }
+  });
+  Displacements all{{0, 0, 0}, {0, 0, 0}, 0};
+  for (const Displacements& m : measured) {
+    if (m.length_sq != m.length_sq) return true;
+    for (int a = 0; a < 3; ++a) all.lo[a] = std::min(all.lo[a], m.lo[a]), all.hi[a] = std::max(all.hi[a], m.hi[a]);
+    all.length_sq = std::max(all.length_sq, m.length_sq);
+  }
+  return both_fail(all, 0);
+}
+
+bool NeighborList::beyond_skin(const ParticleStore& p) const {
+  if (x0_.size() != p.size()) return true;
+  Displacements all{{0, 0, 0}, {0, 0, 0}, 0};
+  const Displacements m = measure(p, 0, p.size());
+  if (m.length_sq != m.length_sq) return true;
+  for (int a = 0; a < 3; ++a) all.lo[a] = std::min(all.lo[a], m.lo[a]), all.hi[a] = std::max(all.hi[a], m.hi[a]);
+  all.length_sq = m.length_sq;
+  return both_fail(all, 0);
 }
 
 }  // namespace dilatant
@@ -253,8 +310,10 @@ void NeighborList::load(BinaryReader& r, std::size_t particles) {
     for (int64_t k = row_start_[n]; consistent && k < row_start_[n + 1]; ++k)
       consistent = static_cast<std::size_t>(i_[static_cast<std::size_t>(k)]) == n;
   if (!consistent) throw SimulationError(r.source() + ": corrupt checkpoint (the neighbour list is inconsistent)");
-  // Not stored: unknown until measured, so the first check of each block measures.
-  block_bound_.assign((x0_.size() + check_block - 1) / check_block, std::numeric_limits<double>::infinity());
+  // Not stored: unknown until measured, so the first check measures.
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  block_bound_.assign((x0_.size() + check_block - 1) / check_block,
+                      DisplacementBound{{-inf, -inf, -inf}, {inf, inf, inf}, inf});
 }
 
 }  // namespace dilatant

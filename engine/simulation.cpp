@@ -45,6 +45,11 @@ Simulation::Simulation(const Domain& domain, std::vector<Material> materials, co
     for (std::size_t b = 0; b < m; ++b) material_pairs_[a * m + b] = combine(materials_[a], materials_[b]);
   pairs_.set_materials(material_pairs_, static_cast<int>(m));
   wall_contacts_.set_materials(material_pairs_, static_cast<int>(m));
+  // With LIGGGHTS's history kept until a rebuild, when lists are rebuilt is physics:
+  // LIGGGHTS's own rule then.
+  neighbors_.set_skin_rule(settings_.contact.history == HistoryMode::keep_until_rebuild
+                               ? NeighborList::SkinRule::half_skin
+                               : NeighborList::SkinRule::half_skin_or_ranges);
 }
 
 void Simulation::add_particle(const ParticleInit& p) {
@@ -149,8 +154,8 @@ void Simulation::rebuild(bool reorder) {
 }
 
 void Simulation::check_positions_near_domain(const std::string& context) const {
-  // Within a box length of the domain (a periodic position drifts out by at most
-  // skin/2 before it is wrapped), so that wrapping and binning them is well defined.
+  // Within a box length of the domain (a periodic position drifts out by at most a
+  // skin before it is wrapped), so that wrapping and binning them is well defined.
   for (std::size_t k = 0; k < store_.size(); ++k) {
     const double c[3] = {store_.x[k], store_.y[k], store_.z[k]};
     for (int a = 0; a < 3; ++a)
@@ -184,7 +189,7 @@ void Simulation::bin_grid() {
   grid_.bin(store_, domain_, 2 * rmax + settings_.skin, scheduler_);
 }
 
-bool Simulation::compute_forces(ForcePass pass, bool kinematic_drift_deferred) {
+void Simulation::compute_forces(ForcePass pass, bool kinematic_drift_deferred) {
   const BlockFinisher finish({store_, rows_, neighbors_, force_tasks_, pairs_, walls_, wall_contacts_, settings_,
                               settings_.gravity, kick_v_.data(), kick_w_.data()},
                              pass, kinematic_drift_deferred);
@@ -200,18 +205,15 @@ bool Simulation::compute_forces(ForcePass pass, bool kinematic_drift_deferred) {
   std::vector<std::atomic<int32_t>> readers_left(plan.shared_block_count());
   for (std::size_t q = 0; q < readers_left.size(); ++q)
     readers_left[q].store(plan.shared_block_readers(q), std::memory_order_relaxed);
-  std::vector<char> moved_in_task(plan.task_count(), 0);
   auto task_done = [&](std::size_t task) {
-    bool moved = false;
     const auto [first, end] = plan.task_blocks(task);
     for (std::size_t b = first; b < end; ++b)
-      if (!plan.block_shared(b)) moved |= block(b, false);
+      if (!plan.block_shared(b)) block(b, false);
     // acq_rel: the task finishing a shared block sees what every other reader wrote.
     for (std::size_t m = plan.task_shared_begin(task); m < plan.task_shared_end(task); ++m) {
       const std::size_t q = plan.task_shared(m);
-      if (readers_left[q].fetch_sub(1, std::memory_order_acq_rel) == 1) moved |= block(plan.shared_block(q), true);
+      if (readers_left[q].fetch_sub(1, std::memory_order_acq_rel) == 1) block(plan.shared_block(q), true);
     }
-    moved_in_task[task] = moved;
   };
   // The contact forces kept for output are those of a run's last step: within a run
   // no one reads them.
@@ -221,18 +223,13 @@ bool Simulation::compute_forces(ForcePass pass, bool kinematic_drift_deferred) {
                  scheduler_, task_done);
   check_overlaps();
   if (pass == ForcePass::within_run) translate_walls();
-  return std::any_of(moved_in_task.begin(), moved_in_task.end(), [](char c) { return c != 0; });
 }
 
-bool Simulation::kick_and_drift(std::size_t begin, std::size_t end) {
+void Simulation::kick_and_drift(std::size_t begin, std::size_t end) {
   kick(store_, kick_v_.data(), kick_w_.data(), begin, end);
-  return drift_and_check(begin, end);
-}
-
-bool Simulation::drift_and_check(std::size_t begin, std::size_t end) {
-  const double step = drift(store_, settings_.timestep, begin, end);
+  const DisplacementBound step = drift(store_, settings_.timestep, begin, end);
   rows_.copy(store_, begin, end);
-  return neighbors_.moved_in_block(store_, begin, end, step);
+  neighbors_.widen_block(begin, step);
 }
 
 void Simulation::translate_walls() {
@@ -240,16 +237,12 @@ void Simulation::translate_walls() {
     if (w.translates) w.origin = w.origin + settings_.timestep * w.velocity;
 }
 
-bool Simulation::initial_integrate() {
-  std::vector<char> moved((store_.size() + particle_chunk - 1) / particle_chunk, 0);
+void Simulation::initial_integrate() {
   scheduler_.for_chunks(store_.size(), particle_chunk, [&](std::size_t chunk_begin, std::size_t chunk_end) {
-    bool any = false;
     for (std::size_t begin = chunk_begin; begin < chunk_end; begin += l1_block)
-      any |= kick_and_drift(begin, std::min(chunk_end, begin + l1_block));
-    moved[chunk_begin / particle_chunk] = any;
+      kick_and_drift(begin, std::min(chunk_end, begin + l1_block));
   });
   translate_walls();
-  return std::any_of(moved.begin(), moved.end(), [](char c) { return c != 0; });
 }
 
 void Simulation::run(int64_t steps, KinematicControl* control) {
@@ -259,10 +252,10 @@ void Simulation::run(int64_t steps, KinematicControl* control) {
   // Within a run, a step's last pass also does the next step's first
   // (ForcePass::within_run); the last step of the run ends at the step boundary.
   // With a control, the kinematic particles drift after it instead.
-  bool integrated = false, moved = false;
+  bool integrated = false;
   for (int64_t s = 0; s < steps; ++s) {
-    if (!integrated) moved = initial_integrate();
-    if (moved) {
+    if (!integrated) initial_integrate();
+    if (neighbors_.needs_rebuild(store_, scheduler_)) {
       const bool reorder = settings_.reorder_every > 0 &&
                            neighbors_.builds() % static_cast<std::size_t>(settings_.reorder_every) == 0;
       rebuild(reorder);
@@ -270,23 +263,23 @@ void Simulation::run(int64_t steps, KinematicControl* control) {
       wall_contacts_.refresh_if_moved(walls_, store_, grid_);
     }
     integrated = s + 1 < steps;
-    moved = compute_forces(integrated ? ForcePass::within_run : ForcePass::last_step, control != nullptr);
+    compute_forces(integrated ? ForcePass::within_run : ForcePass::last_step, control != nullptr);
     ++step_;
     time_ += settings_.timestep;
     if (control) {
       control->after_forces(*this);
-      if (integrated) moved |= drift_kinematic();
+      if (integrated) drift_kinematic();
     }
     if (settings_.health_check_every > 0 && step_ % settings_.health_check_every == 0) check_health("step");
   }
 }
 
-bool Simulation::drift_kinematic() {
+void Simulation::drift_kinematic() {
   const double dt = settings_.timestep;
   ParticleStore& p = store_;
   for (std::size_t n : kinematic_) p.x[n] += dt * p.vx[n], p.y[n] += dt * p.vy[n], p.z[n] += dt * p.vz[n];
   rows_.copy(store_, kinematic_);  // their new positions and the velocities the control set
-  return neighbors_.moved_after_block_check(store_, kinematic_);
+  neighbors_.include_displacements(store_, kinematic_);
 }
 
 // The first index in [0, n) for which bad(i) holds, or n; scanned in parallel chunks.

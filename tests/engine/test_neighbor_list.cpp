@@ -14,6 +14,7 @@
 
 #include "dilatant/engine/cell_grid.hpp"
 #include "dilatant/engine/force_task_plan.hpp"
+#include "dilatant/engine/integrator.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/scheduler.hpp"
@@ -141,40 +142,104 @@ TEST(NeighborList, MatchesTheDefinitionWhenSparse) {
   EXPECT_GT(expect_list_matches_definition(c, 2), 0u);
 }
 
-// The skin check with a bound (moved_in_block) gives the measured answer
-// (moved_beyond_half_skin) for every block at every step, while particles drift at
-// speeds from 1 mm/s to 1 m/s, some of them speeding up. A bound that ever fell below
-// a block's true displacement would show as a block reported unmoved that has moved.
-TEST(NeighborList, SkinCheckBoundAgreesWithMeasurement) {
+// Velocities of a sheared, stirred packing: a flow along x growing with z up to
+// `shear` (m/s), plus random speeds from 1 mm/s to `stir` in every direction.
+std::vector<Vec3d> sheared_velocities(const Case& c, double shear, double stir, uint64_t seed) {
+  Lcg rng{seed};
+  std::vector<Vec3d> v(c.store.size());
+  for (std::size_t n = 0; n < v.size(); ++n) {
+    const double speed = stir > 0 ? std::pow(10.0, -3 + std::log10(stir / 1e-3) * rng.next()) : 0.0;
+    v[n] = {shear * c.store.z[n] / c.domain.hi.z + speed * (2 * rng.next() - 1), speed * (2 * rng.next() - 1),
+            speed * (2 * rng.next() - 1)};
+  }
+  return v;
+}
+
+// One drift of every block as a step does it, each block's bounds widened by it.
+void drift_blocks(Case& c, NeighborList& nl, double dt) {
+  for (std::size_t begin = 0; begin < c.store.size(); begin += NeighborList::check_block)
+    nl.widen_block(begin, drift(c.store, dt, begin, std::min(c.store.size(), begin + NeighborList::check_block)));
+}
+
+// The skin check through the blocks' bounds (needs_rebuild) gives the measured
+// answer (beyond_skin) at every step, while particles drift at speeds from 1 mm/s to
+// 1 m/s over a shear flow, some of them speeding up, rebuilt whenever it says so. A
+// bound that ever fell below a true displacement would show as a step reported
+// unmoved that has moved.
+TEST(NeighborList, SkinCheckBoundsAgreeWithMeasurement) {
   Case c = random_case(1500, 13);
   ParticleStore& p = c.store;
   NeighborList nl = built_list(c, 1);
-  Lcg rng{17};
-  std::vector<Vec3d> v(p.size());
-  for (std::size_t n = 0; n < p.size(); ++n) {
-    const double speed = std::pow(10.0, -3 + 3 * rng.next());
-    v[n] = {speed * (2 * rng.next() - 1), speed * (2 * rng.next() - 1), speed * (2 * rng.next() - 1)};
-  }
-  const double dt = 1e-6;
-  const std::size_t block = NeighborList::check_block;
-  int steps_with_a_move = 0;
-  for (int step = 0; step < 400; ++step) {
-    for (std::size_t begin = 0; begin < p.size(); begin += block) {
-      const std::size_t end = std::min(p.size(), begin + block);
-      double largest = 0;
-      for (std::size_t n = begin; n < end; ++n) {
-        if (n % 7 == 0) v[n] = 1.02 * v[n];  // speeding up
-        p.x[n] += dt * v[n].x, p.y[n] += dt * v[n].y, p.z[n] += dt * v[n].z;
-        largest = std::max(largest, std::sqrt(dot(v[n], v[n])));
-      }
-      // A valid bound on this step's displacement: dt |v|max plus rounding room.
-      const bool bounded = nl.moved_in_block(p, begin, end, dt * largest * (1 + 1e-12) + 1e-15);
-      const bool measured = nl.moved_beyond_half_skin(p, begin, end);
-      ASSERT_EQ(bounded, measured) << "step " << step << ", block from particle " << begin;
-      steps_with_a_move += measured;
+  const std::vector<Vec3d> v = sheared_velocities(c, 1.0, 1.0, 17);
+  for (std::size_t n = 0; n < p.size(); ++n) p.vx[n] = v[n].x, p.vy[n] = v[n].y, p.vz[n] = v[n].z;
+  Scheduler sched(2);
+  int rebuilds = 0;
+  for (int step = 0; step < 600; ++step) {
+    for (std::size_t n = 0; n < p.size(); n += 7) p.vx[n] *= 1.01, p.vy[n] *= 1.01, p.vz[n] *= 1.01;  // speeding up
+    drift_blocks(c, nl, 1e-6);
+    const bool measured = nl.beyond_skin(p);
+    ASSERT_EQ(nl.needs_rebuild(p, sched), measured) << "step " << step;
+    if (measured) {
+      nl = built_list(c, 1);
+      ++rebuilds;
     }
   }
-  EXPECT_GT(steps_with_a_move, 0) << "some blocks should move beyond half the skin";
+  EXPECT_GT(rebuilds, 3) << "the particles should move beyond the skin several times";
+}
+
+// What the check is for: until it fails, every pair that touches (distance <=
+// r_i + r_j, minimum image, not both kinematic) is in the list, checked against all
+// pairs at every step of a stirred shear flow. Particles speed up so that steps
+// near the limit occur for both conditions.
+TEST(NeighborList, ListHoldsEveryTouchingPairUntilTheCheckFails) {
+  for (double stir : {0.0, 0.3, 1.0}) {
+    Case c = random_case(500, 29);
+    ParticleStore& p = c.store;
+    NeighborList nl = built_list(c, 1);
+    const std::vector<Vec3d> v = sheared_velocities(c, 2.0, stir, 31);
+    for (std::size_t n = 0; n < p.size(); ++n) p.vx[n] = v[n].x, p.vy[n] = v[n].y, p.vz[n] = v[n].z;
+    Scheduler sched(1);
+    int rebuilds = 0;
+    for (int step = 0; step < 300; ++step) {
+      drift_blocks(c, nl, 1e-6);
+      if (nl.needs_rebuild(p, sched)) {
+        nl = built_list(c, 1);
+        ++rebuilds;
+        continue;
+      }
+      std::set<std::pair<int32_t, int32_t>> listed;
+      for (std::size_t k = 0; k < nl.pair_count(); ++k) listed.insert({nl.i()[k], nl.j()[k]});
+      for (std::size_t a = 0; a < p.size(); ++a)
+        for (std::size_t b = a + 1; b < p.size(); ++b) {
+          if (!p.is_free(a) && !p.is_free(b)) continue;
+          const double touch = p.radius[a] + p.radius[b];
+          if (distance_sq(c, a, b) > touch * touch) continue;
+          ASSERT_TRUE(listed.count({static_cast<int32_t>(a), static_cast<int32_t>(b)}))
+              << "stir " << stir << ", step " << step << ": touching pair " << a << "-" << b << " not listed";
+        }
+    }
+    EXPECT_GT(rebuilds, 1) << "stir " << stir;
+  }
+}
+
+// In a plain shear flow (x velocities from 0 at the bottom to Vw at the top) the
+// displacements along x range over [0, Vw t]: condition (b) holds until Vw t
+// reaches the skin, twice as long as the classic |dx| <= skin/2.
+TEST(NeighborList, ShearFlowKeepsItsListForAFullSkin) {
+  Case c = random_case(1000, 37);
+  ParticleStore& p = c.store;
+  NeighborList nl = built_list(c, 1);
+  const double vw = 1.0, dt = 1e-6;
+  double vmax = 0;
+  for (std::size_t n = 0; n < p.size(); ++n) {
+    p.vx[n] = vw * p.z[n] / c.domain.hi.z, p.vy[n] = 0, p.vz[n] = 0;
+    vmax = std::max(vmax, p.vx[n]);
+  }
+  Scheduler sched(1);
+  int step = 0;
+  while (!nl.needs_rebuild(p, sched) && step < 10000) drift_blocks(c, nl, dt), ++step;
+  // The fastest particle has moved a skin, within one step.
+  EXPECT_NEAR(step * dt * vmax, c.skin, 1.5 * dt * vmax);
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 // What happens to a block of particles once every force task that reads it has
 // summed its pair forces: the rest of the step, in LIGGGHTS's order (docs/physics.md
 // section 5) — the pair forces it receives as j from earlier tasks, gravity, the
-// walls, the half kick(s) and, within a run, the next step's drift and skin check.
+// walls, the half kick(s) and, within a run, the next step's drift (and its part of
+// the skin check: NeighborList::widen_block).
 // Each part is its own loop over the block (128 particles, in L1), so that the
 // plain ones vectorise. Each particle gets the same arithmetic whichever thread
 // finishes it, so the bytes do not depend on the thread count.
@@ -50,9 +51,9 @@ class BlockFinisher {
       : p_(parts), pass_(pass), kinematic_drift_deferred_(kinematic_drift_deferred) {}
 
   /// Finishes particles [begin, end); `shared`: other tasks read the block, so some
-  /// of its particles may receive forces from earlier tasks. Returns whether the
-  /// next step's drift moved a particle of it beyond half the skin.
-  bool operator()(std::size_t begin, std::size_t end, bool shared) const;
+  /// of its particles may receive forces from earlier tasks. Within a run, the
+  /// block's skin-check bounds take in the next step's drift.
+  void operator()(std::size_t begin, std::size_t end, bool shared) const;
 
  private:
   void add_remote_pair_forces(std::size_t begin, std::size_t end) const;

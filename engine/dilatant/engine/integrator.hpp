@@ -59,12 +59,21 @@ inline void add_gravity(ParticleStore& p, const Vec3d& g, std::size_t begin, std
   }
 }
 
-// The drift of [begin, end): x += dt v. Returns a bound on how far it moved any of
-// them: dt |v|max, with room for the rounding of dt v and of the sum (an ulp of the
-// largest coordinate); NaN if a velocity is not finite. The bound is a second loop
-// over the block, still in L1.
-double drift(ParticleStore& p, double dt, std::size_t begin, std::size_t end);
-/// The same for the free particles of [begin, end) only; the kinematic ones stay.
-double drift_free(ParticleStore& p, double dt, std::size_t begin, std::size_t end);
+/// Bounds on the displacements of a block of particles, for the skin check: per
+/// axis a the least and the largest displacement along a, and the largest length.
+/// A drift returns those of its own step, dt v, with room for the rounding of dt v
+/// and of the sum (an ulp of the largest coordinate); NaN everywhere if a velocity
+/// is not finite.
+struct DisplacementBound {
+  double lo[3], hi[3];
+  double length;
+};
+
+// The drift of [begin, end): x += dt v, and its DisplacementBound. The bound is a second
+// loop over the block, still in L1.
+DisplacementBound drift(ParticleStore& p, double dt, std::size_t begin, std::size_t end);
+/// The same for the free particles of [begin, end) only; the kinematic ones stay
+/// (the bound still covers their velocities).
+DisplacementBound drift_free(ParticleStore& p, double dt, std::size_t begin, std::size_t end);
 
 }  // namespace dilatant

@@ -11,6 +11,7 @@
 #include "dilatant/engine/binary_stream.hpp"
 #include "dilatant/engine/cell_grid.hpp"
 #include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/integrator.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/scheduler.hpp"
 
@@ -29,24 +30,38 @@ class NeighborList {
   /// Checks every size and index against `particles` (a corrupt file is an error).
   void load(BinaryReader& r, std::size_t particles);
 
-  /// True when a particle in [begin, end) has moved more than skin/2 since the
-  /// last build (or the list was never built for these particles).
-  bool moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const;
-  /// For particles drifted after their block's moved_in_block (the kinematic ones
-  /// under a KinematicControl): whether one of `indices` has moved beyond half the
-  /// skin, measured, and their blocks' bounds raised to cover them, so that later
-  /// checks of those blocks stay exact.
-  bool moved_after_block_check(const ParticleStore& p, const std::vector<std::size_t>& indices);
+  // The skin check. The list holds every pair within r_i + r_j + skin at the build;
+  // it stays complete while no two particles have come closer by more than the skin,
+  // i.e. while |dx_i - dx_j| <= skin for every pair of displacements since the build.
+  // Either of two conditions ensures it:
+  //   (a) every |dx_i| <= skin/2 (the classic test), or
+  //   (b) sum over axes a of R_a^2 <= skin^2, with R_a the range of the displacements
+  //       along a, 0 included: [min(0, min_i dx_ia), max(0, max_i dx_ia)].
+  // In a sheared or falling packing the displacements along the flow range from 0
+  // to the fastest particle's, so (b) holds about twice as long as (a). Both keep
+  // every |dx_i| <= skin (walls list their candidates with that margin). The list
+  // is rebuilt when both fail. Where the physics depends on when lists are rebuilt
+  // (LIGGGHTS's history kept until a rebuild), only (a) is used, as LIGGGHTS does.
+  enum class SkinRule { half_skin, half_skin_or_ranges };
+  void set_skin_rule(SkinRule rule) { rule_ = rule; }
+  SkinRule skin_rule() const { return rule_; }
 
-  /// Particles per block of moved_in_block's bound.
+  /// Particles per block of the skin check's bounds.
   static constexpr std::size_t check_block = 128;
-  /// The same answer as moved_beyond_half_skin for the block [begin, end) (begin a
-  /// multiple of check_block, the blocks the same at every call), after a step that
-  /// moved no particle of it by more than `step`. It keeps a bound on the block's
-  /// displacement since the build (the last one it measured plus the steps since)
-  /// and measures again only when the bound reaches skin/2: early in a list's life
-  /// most blocks skip the pass over the build positions.
-  bool moved_in_block(const ParticleStore& p, std::size_t begin, std::size_t end, double step);
+  /// Widens the bounds of the block starting at `begin` (a multiple of
+  /// check_block; the blocks the same at every call) by what one drift moved it.
+  void widen_block(std::size_t begin, const DisplacementBound& step);
+  /// For particles drifted after their block was widened (the kinematic ones under
+  /// a KinematicControl): their displacements, measured, join their blocks' bounds.
+  void include_displacements(const ParticleStore& p, const std::vector<std::size_t>& indices);
+  /// Whether the list must be rebuilt: exactly whether (a) and (b) both fail for the
+  /// current positions (or the list was never built for these particles, or a
+  /// displacement is NaN). The blocks' bounds decide alone while they prove (a) or
+  /// (b); otherwise every displacement is measured (in parallel chunks), which also
+  /// makes the bounds exact again. Early in a list's life no step measures.
+  bool needs_rebuild(const ParticleStore& p, Scheduler& s);
+  /// The same answer from the displacements alone, without the bounds (tests).
+  bool beyond_skin(const ParticleStore& p) const;
 
   std::size_t pair_count() const { return i_.size(); }
   /// The particles the list was built for (0 before the first build).
@@ -85,8 +100,15 @@ class NeighborList {
   /// The positions the skin check measures against.
   void keep_build_positions(const ParticleStore& p, Scheduler& s);
 
-  /// The largest |x - x0|^2 of [begin, end) since the build; NaN if one is NaN.
-  double largest_displacement_sq(const ParticleStore& p, std::size_t begin, std::size_t end) const;
+  /// The displacements since the build, summarised: per axis the least and largest,
+  /// and the largest |dx|^2; NaN if one is NaN.
+  struct Displacements {
+    double lo[3], hi[3];
+    double length_sq;
+  };
+  Displacements measure(const ParticleStore& p, std::size_t begin, std::size_t end) const;
+  /// Conditions (a) and (b) both fail for these displacements (NaN: they fail).
+  bool both_fail(const Displacements& d, double margin) const;
 
   AlignedVector<int32_t> i_, j_;      // per slot
   std::vector<int64_t> row_start_;    // per particle + 1
@@ -106,9 +128,10 @@ class NeighborList {
   } scratch_;
 
   double skin_ = 0;
+  SkinRule rule_ = SkinRule::half_skin_or_ranges;
   std::size_t builds_ = 0;
   AlignedVector<double> x0_, y0_, z0_;
-  std::vector<double> block_bound_;  // per check_block: displacement bound since the build (m)
+  std::vector<DisplacementBound> block_bound_;  // per check_block, since the build (m)
 };
 
 }  // namespace dilatant

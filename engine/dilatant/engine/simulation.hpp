@@ -2,7 +2,7 @@
 // One DEM run: particles, walls and contact state advanced by velocity Verlet in
 // the step order of LIGGGHTS (docs/physics.md section 5):
 //   1. half kick + drift (kinematic particles and translating walls move at their velocity)
-//   2. neighbour rebuild if any particle moved more than skin/2 (sort for locality, carry histories)
+//   2. neighbour rebuild once the skin check fails (NeighborList: sort for locality, carry histories)
 //   3. forces: pairs, then gravity, then walls
 //   4. half kick
 #include <cstdint>
@@ -101,22 +101,18 @@ class Simulation {
   double kinetic_energy() const;
 
  private:
-  /// Pair, gravity and wall forces, and what `pass` adds (block_finisher.hpp);
-  /// within a run, whether the list must be rebuilt after the next step's drift.
+  /// Pair, gravity and wall forces, and what `pass` adds (block_finisher.hpp).
   /// With `kinematic_drift_deferred`, the kinematic particles wait for drift_kinematic.
-  bool compute_forces(ForcePass pass, bool kinematic_drift_deferred = false);
-  /// The drift of the kinematic particles alone; whether one moved beyond half the skin.
-  bool drift_kinematic();
-  /// First half kick and drift; returns whether the neighbour list must be rebuilt.
-  bool initial_integrate();
-  /// The first half kick and drift of particles [begin, end); whether one of them has
-  /// moved beyond half the skin.
-  bool kick_and_drift(std::size_t begin, std::size_t end);
+  void compute_forces(ForcePass pass, bool kinematic_drift_deferred = false);
+  /// The drift of the kinematic particles alone, and their part of the skin check.
+  void drift_kinematic();
+  /// First half kick and drift (the skin check follows: NeighborList::needs_rebuild).
+  void initial_integrate();
+  /// The first half kick and drift of the block [begin, end).
+  void kick_and_drift(std::size_t begin, std::size_t end);
   /// Throws SimulationError naming the pair if the last pair forces found an overlap
   /// beyond max_overlap_fraction of the smaller radius.
   void check_overlaps();
-  /// The drift alone (after a kick done elsewhere), with the same check.
-  bool drift_and_check(std::size_t begin, std::size_t end);
   /// Walls that translate move by velocity * dt (at the start of a step).
   void translate_walls();
   /// Bins the particles in cells of at least one interaction range (2 r_max + skin).

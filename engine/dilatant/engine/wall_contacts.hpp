@@ -29,11 +29,12 @@ namespace dilatant {
 class WallContacts {
  public:
   /// How far beyond contact a particle is listed, in skins. Between two pair
-  /// rebuilds a particle moves at most skin/2 from its build position, so a list
-  /// refreshed in between (refresh_if_moved) sees it up to a skin away from where
-  /// it stood, and a translating wall may move skin/2 before its list is refreshed:
-  /// 1.5 skins in all, for every wall (one rule; the extra candidates are few).
-  static constexpr double margin_in_skins = 1.5;
+  /// rebuilds a particle moves at most a skin from its build position (the skin
+  /// check, neighbor_list.hpp), so a list refreshed in between (refresh_if_moved)
+  /// sees it up to two skins away from where it stood, and a translating wall may
+  /// move skin/2 before its list is refreshed: 2.5 skins in all, for every wall (one
+  /// rule; the extra candidates are few, and they only ever add zero forces).
+  static constexpr double margin_in_skins = 2.5;
 
   /// The combined materials, material_count^2 of them (particle a, wall b at a * count + b).
   void set_materials(const std::vector<MaterialPair>& materials, int material_count) {

@@ -30,6 +30,7 @@ inline double sqrt(double x) { return std::sqrt(x); }
 inline double abs(double x) { return std::fabs(x); }
 inline double nearest(double x) { return std::nearbyint(x); }
 inline double max(double a, double b) { return a > b ? a : b; }
+inline double min(double a, double b) { return a < b ? a : b; }
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline bool any(bool m) { return m; }
 
@@ -38,6 +39,7 @@ inline Batch sqrt(const Batch& x) { return xsimd::sqrt(x); }
 inline Batch abs(const Batch& x) { return xsimd::abs(x); }
 inline Batch nearest(const Batch& x) { return xsimd::nearbyint(x); }
 inline Batch max(const Batch& a, const Batch& b) { return xsimd::select(a > b, a, b); }
+inline Batch min(const Batch& a, const Batch& b) { return xsimd::select(a < b, a, b); }
 inline Batch select(const Mask& m, const Batch& a, const Batch& b) { return xsimd::select(m, a, b); }
 inline bool any(const Mask& m) { return xsimd::any(m); }
 
