@@ -1,6 +1,7 @@
 add_library(dilatant_engine STATIC
   cell_grid.cpp
   force_task_plan.cpp
+  id_index.cpp
   neighbor_list.cpp
   pair_contacts.cpp
   particle_rows.cpp

@@ -152,7 +152,7 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
 void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const ParticleRows& rows,
                          const MinimumImage& box,
                          const ForceSettings& s, const CarriedHistories& carried,
-                         const std::vector<int64_t>& index_of_id, Scheduler& sched) {
+                         const IdIndex& index_of_id, Scheduler& sched) {
   const std::size_t n = nl.pair_count();
   const int constant_count = size_state(n, s);
   sched.for_chunks(n, slot_chunk, [&](std::size_t begin, std::size_t end) {
@@ -170,8 +170,8 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const P
   const bool only_overlapping = s.contact.history == HistoryMode::keep_until_rebuild;
   sched.for_chunks(carried.size(), 1, [&](std::size_t part, std::size_t) {
     for (const CarriedHistory& h : carried[part]) {
-      const auto a = static_cast<int32_t>(index_of_id[static_cast<std::size_t>(h.id_i)]);
-      const auto b = static_cast<int32_t>(index_of_id[static_cast<std::size_t>(h.id_j)]);
+      const auto a = static_cast<int32_t>(index_of_id.find(h.id_i));
+      const auto b = static_cast<int32_t>(index_of_id.find(h.id_j));
       // The pair may now be stored the other way round: then i's side is the old j
       // side (for a pair within the box, -shear: the sign flips with i and j).
       const bool same_order = a < b;

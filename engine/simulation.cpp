@@ -80,25 +80,12 @@ void Simulation::update_kick_factors() {
   }
 }
 
-void Simulation::update_index_of_id() {
-  int64_t max_id = -1;
-  for (int64_t id : store_.id) {
-    if (id < 0) throw SimulationError("particle ids must not be negative (got " + std::to_string(id) + ")");
-    max_id = std::max(max_id, id);
-  }
-  // The index is sized by the largest id: ids far sparser than the particles would
-  // make it absurdly large (an id of 1e15 asks for 8 PB).
-  const uint64_t allowed = 64 * static_cast<uint64_t>(store_.size()) + 1024;
-  if (static_cast<uint64_t>(max_id) >= allowed)
-    throw SimulationError("particle ids are too sparse: the largest is " + std::to_string(max_id) + " for " +
-                          std::to_string(store_.size()) + " particles; ids must be below 64 x particles + 1024 = " +
-                          std::to_string(allowed) + " (renumber them)");
-  index_of_id_.assign(static_cast<std::size_t>(max_id + 1), -1);
-  for (std::size_t n = 0; n < store_.size(); ++n) {
-    int64_t& slot = index_of_id_[static_cast<std::size_t>(store_.id[n])];
-    if (slot >= 0) throw SimulationError("particle id " + std::to_string(store_.id[n]) + " is used twice");
-    slot = static_cast<int64_t>(n);
-  }
+void Simulation::update_index_of_id() { id_index_.build(store_.id.data(), store_.size()); }
+
+std::size_t Simulation::index_of(int64_t id) const {
+  const int64_t n = id_index_.find(id);
+  if (n < 0) throw SimulationError("no particle has id " + std::to_string(id));
+  return static_cast<std::size_t>(n);
 }
 
 void Simulation::setup() {
@@ -144,7 +131,7 @@ void Simulation::rebuild(bool reorder) {
   if (same_indices)
     pairs_.adopt_same_indices(neighbors_, store_, rows_, domain_.minimum_image(), settings_, scheduler_);
   else
-    pairs_.adopt(neighbors_, store_, rows_, domain_.minimum_image(), settings_, carried, index_of_id_, scheduler_);
+    pairs_.adopt(neighbors_, store_, rows_, domain_.minimum_image(), settings_, carried, id_index_, scheduler_);
   wall_contacts_.build(walls_, store_, grid_, settings_.skin, reorder ? &order : nullptr);
 }
 

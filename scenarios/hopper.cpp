@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "dilatant/engine/error.hpp"
+#include "dilatant/engine/id_index.hpp"
 #include "dilatant/scenarios/lammps_data.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 #include "dilatant/scenarios/packing.hpp"
@@ -244,9 +245,11 @@ class Hopper : public Scenario {
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (!s.is_free(i)) continue;
       const double z = sim.domain().wrap(2, s.z[i]);
-      const auto id = static_cast<std::size_t>(s.id[i]);
       if (z < 0) below += 1;
-      if (z < 0 && id < above_.size() && above_[id]) crossed += s.mass[i];
+      if (z < 0) {
+        const int64_t then = ids_then_.find(s.id[i]);
+        if (then >= 0 && above_[static_cast<std::size_t>(then)]) crossed += s.mass[i];
+      }
       vz += s.vz[i], free += 1;
       if (z >= 0 && z <= wall_height_) heights.push_back(z);
     }
@@ -265,18 +268,18 @@ class Hopper : public Scenario {
   }
 
  private:
-  // Whether each particle (by id) was above the outlet at the last row. A restart
-  // recomputes this from the checkpoint, which falls on a row.
+  // Whether each particle was above the outlet at the last row, in that row's store
+  // order (ids_then_ finds a particle there by id: the store may reorder between
+  // rows). A restart recomputes this from the checkpoint, which falls on a row.
   void remember_heights(const Simulation& sim) {
     const ParticleStore& s = sim.particles();
-    int64_t max_id = 0;
-    for (std::size_t i = 0; i < s.size(); ++i) max_id = std::max(max_id, s.id[i]);
-    above_.assign(static_cast<std::size_t>(max_id) + 1, 0);
-    for (std::size_t i = 0; i < s.size(); ++i)
-      above_[static_cast<std::size_t>(s.id[i])] = sim.domain().wrap(2, s.z[i]) >= 0;
+    ids_then_.build(s.id.data(), s.size());
+    above_.assign(s.size(), 0);
+    for (std::size_t i = 0; i < s.size(); ++i) above_[i] = sim.domain().wrap(2, s.z[i]) >= 0;
     last_time_ = sim.time();
   }
 
+  IdIndex ids_then_;
   std::vector<char> above_;
   SlabLayout slabs_;
   double last_time_ = 0, wall_height_ = 0;

@@ -84,7 +84,6 @@ DumpFrame read_data_file(std::istream& in, const std::string& path) {
   bool bounds[3] = {false, false, false};
   bool have_atoms = false, have_velocities = false;
   std::map<int64_t, std::size_t> index;  // id -> position in frame.particles
-  std::map<int64_t, std::size_t> line_of;  // id -> line
   struct Velocity {
     std::size_t line;
     Vec3d v, w;
@@ -141,7 +140,6 @@ DumpFrame read_data_file(std::istream& in, const std::string& path) {
           for (std::size_t k = 7; k < r.size(); ++k) integer(path, line, r[k], "image flag");
           if (!index.emplace(d.particle.id, frame.particles.size()).second)
             fail(path, line, "atom id " + r[0] + " appears twice");
-          line_of[d.particle.id] = line;
           frame.particles.push_back(d);
         }
         have_atoms = true;
@@ -195,7 +193,6 @@ DumpFrame read_data_file(std::istream& in, const std::string& path) {
     }
   }
   if (!have_atoms) throw SimulationError(path + ": no 'Atoms' section found");
-  check_id_density(path, frame, line_of);
   for (const auto& [id, v] : velocities) {
     const auto it = index.find(id);
     if (it == index.end())

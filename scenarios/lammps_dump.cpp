@@ -1,6 +1,7 @@
 #include "dilatant/scenarios/lammps_dump.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -45,18 +46,20 @@ int64_t whole(const std::string& path, std::size_t line, const std::string& text
   return static_cast<int64_t>(v);
 }
 
-}  // namespace
-
-void check_id_density(const std::string& path, const DumpFrame& frame, const std::map<int64_t, std::size_t>& line_of) {
-  // As Simulation allows (an index sized by the largest id).
-  const auto largest = line_of.rbegin();
-  const uint64_t allowed = 64 * static_cast<uint64_t>(frame.particles.size()) + 1024;
-  if (largest != line_of.rend() && static_cast<uint64_t>(largest->first) >= allowed)
-    throw SimulationError(path + ":" + std::to_string(largest->second) + ": atom id " + std::to_string(largest->first) +
-                          " is too sparse for " + std::to_string(frame.particles.size()) +
-                          " atoms: ids must be below 64 x atoms + 1024 = " + std::to_string(allowed) +
-                          " (renumber them)");
+// An atom id: written in digits it is read exactly, any id up to 2^63 - 1 (LAMMPS's
+// 64-bit tagint); as a float with no fraction (a converted file's 1.0) up to 2^53,
+// where doubles are still exact.
+int64_t atom_id(const std::string& path, std::size_t line, const std::string& text) {
+  if (!text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    int64_t v = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (error == std::errc() && end == text.data() + text.size()) return v;
+    fail(path, line, "atom id '" + text + "' must be a whole number from 0 to 9223372036854775807");
+  }
+  return whole(path, line, text, "atom id", 0, 9007199254740992.0);
 }
+
+}  // namespace
 
 DumpFrame read_dump(const std::string& path) {
   std::ifstream in(path);
@@ -120,7 +123,7 @@ DumpFrame read_dump(std::istream& in, const std::string& path) {
                                                         std::to_string(col.size()) + " columns");
         DumpParticle d;
         // From 0: LAMMPS numbers from 1, dilatant's own exports from 0.
-        d.particle.id = whole(path, line, v[col["id"]], "atom id", 0, 9007199254740992.0);
+        d.particle.id = atom_id(path, line, v[col["id"]]);
         if (!first_line.emplace(d.particle.id, line).second)
           fail(path, line, "atom id " + v[col["id"]] + " appears twice (first on line " +
                                std::to_string(first_line[d.particle.id]) + ")");
@@ -141,7 +144,6 @@ DumpFrame read_dump(std::istream& in, const std::string& path) {
   }
   if (!have_atoms) throw SimulationError(path + ": no 'ITEM: ATOMS' section found");
   if (frame.particles.empty()) throw SimulationError(path + ": no atoms (ITEM: NUMBER OF ATOMS missing before ITEM: ATOMS)");
-  check_id_density(path, frame, first_line);
   return frame;
 }
 

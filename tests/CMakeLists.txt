@@ -25,7 +25,8 @@ add_executable(engine_tests
   engine/test_carry_histories.cpp
   engine/test_wall_list.cpp
   engine/test_kinematic_control.cpp
-  engine/test_checkpoint_validation.cpp)
+  engine/test_checkpoint_validation.cpp
+  engine/test_id_index.cpp)
 target_link_libraries(engine_tests PRIVATE dilatant_engine GTest::gtest_main dilatant_warnings)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT ${discovery_timeout})
 

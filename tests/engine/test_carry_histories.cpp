@@ -58,8 +58,8 @@ void expect_both_carries_agree(HistoryMode mode) {
     q.radius = 0.5 * d * u(6, 0.8, 1.2);
     p.add(q, 2500.0);
   }
-  std::vector<int64_t> index_of_id(p.size());
-  for (std::size_t n = 0; n < p.size(); ++n) index_of_id[n] = static_cast<int64_t>(n);
+  dilatant::IdIndex index_of_id;
+  index_of_id.build(p.id.data(), p.size());
 
   const Material m = dtest::table1();
   ForceSettings s;

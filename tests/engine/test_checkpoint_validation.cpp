@@ -1,6 +1,6 @@
-// Set-up checks and checkpoint validation (issue 15): an empty particle set, ids far
-// sparser than the particles, a box far larger than its particles need and a
-// non-finite radius are errors, not crashes or absurd allocations; a checkpoint with
+// Set-up checks and checkpoint validation (issue 15): an empty particle set, a box far
+// larger than its particles need and a non-finite radius are errors, not crashes or
+// absurd allocations; ids far sparser than the particles set up in little memory; a checkpoint with
 // flipped bytes, cut short or with an absurd array size is refused before anything
 // is allocated, and a valid one loads to the same state.
 #include <gtest/gtest.h>
@@ -47,12 +47,13 @@ TEST(SetupChecks, EmptyParticleSet) {
   EXPECT_EQ(setup_error(sim), "no particles to simulate");
 }
 
-TEST(SetupChecks, SparseIdsAreRefusedBeforeTheIndexIsSized) {
+TEST(SetupChecks, SparseIdsSetUpWithoutAnIndexSizedByTheLargest) {
   Simulation sim(box(0.01), {dtest::table1()}, dtest::table1_settings());
   sim.add_particle({1, {0.003, 0.005, 0.005}, {0, 0, 0}, {0, 0, 0}, 4e-4});
-  sim.add_particle({1000000000000000, {0.007, 0.005, 0.005}, {0, 0, 0}, {0, 0, 0}, 4e-4});
-  EXPECT_NE(setup_error(sim).find("particle ids are too sparse: the largest is 1000000000000000 for 2 particles"),
-            std::string::npos);
+  sim.add_particle({std::numeric_limits<int64_t>::max(), {0.007, 0.005, 0.005}, {0, 0, 0}, {0, 0, 0}, 4e-4});
+  EXPECT_EQ(setup_error(sim), "");  // a table by id would ask for 64 EB
+  EXPECT_EQ(sim.particles().id[sim.index_of(std::numeric_limits<int64_t>::max())], std::numeric_limits<int64_t>::max());
+  EXPECT_THROW(sim.index_of(2), SimulationError);
 }
 
 TEST(SetupChecks, BoxFarLargerThanItsParticlesNeed) {

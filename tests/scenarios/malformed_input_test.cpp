@@ -66,19 +66,32 @@ TEST(MalformedInput, EmptyParticleSets) {
   expect_refused(box_with_data(dir, edited(good_data, "2 atoms", "0 atoms")), {"in.data:3: atom count 0 must be from 1"});
 }
 
+// Any id from 0 to 2^63 - 1 is legitimate (the engine's id index is dense whatever
+// the ids): the run goes and the export keeps the id. Non-integers, negatives and ids
+// beyond 64 bits are refused.
 TEST(MalformedInput, HugeSparseOrNonIntegerIds) {
   ScratchDir dir;
-  expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n1000000000000000 1 0.0004")),
-                 {"in.dump:11: atom id 1000000000000000 is too sparse for 2 atoms", "below 64 x atoms + 1024 = 1152"});
-  expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n2147483648 1 0.0004")), {"too sparse"});
+  for (const char* id : {"1000000000000000", "2147483648", "9223372036854775807"}) {
+    const Result r = box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", std::string("\n") + id + " 1 0.0004"),
+                                   "--overwrite --set box.export=final.dump");
+    ASSERT_EQ(r.exit_code, 0) << id << ": " << r.err;
+    EXPECT_NE(read_text(dir / "out/final.dump").find(std::string("\n") + id + " 1 "), std::string::npos) << id;
+  }
+  std::filesystem::remove_all(dir / "out");
+  expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n9223372036854775808 1 0.0004")),
+                 {"in.dump:11: atom id '9223372036854775808' must be a whole number from 0 to 9223372036854775807"});
   expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n1e30 1 0.0004")),
                  {"in.dump:11: atom id '1e30' must be a whole number from 0 to"});
   expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n-2 1 0.0004")),
                  {"in.dump:11: atom id '-2' must be a whole number from 0 to"});
+  expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n2.5 1 0.0004")),
+                 {"in.dump:11: atom id '2.5' must be a whole number from 0 to"});
   expect_refused(box_with_dump(dir, edited(good_dump, "\n2 1 0.0004", "\n1 1 0.0004")),
                  {"in.dump:11: atom id 1 appears twice (first on line 10)"});
-  expect_refused(box_with_data(dir, edited(good_data, "\n2 1 0.0008", "\n100000000 1 0.0008")),
-                 {"in.data:12: atom id 100000000 is too sparse"});
+  EXPECT_EQ(box_with_data(dir, edited(good_data, "\n2 1 0.0008", "\n100000000 1 0.0008")).exit_code, 0);
+  std::filesystem::remove_all(dir / "out");
+  expect_refused(box_with_data(dir, edited(good_data, "\n2 1 0.0008", "\n0 1 0.0008")),
+                 {"in.data:12: atom id 0 must be positive"});
 }
 
 TEST(MalformedInput, HugeOrInvalidTypes) {

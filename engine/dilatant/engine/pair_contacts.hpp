@@ -13,6 +13,7 @@
 #include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/force_settings.hpp"
 #include "dilatant/engine/force_task_plan.hpp"
+#include "dilatant/engine/id_index.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/particle_rows.hpp"
 #include "dilatant/engine/particle_store.hpp"
@@ -51,7 +52,7 @@ class PairContacts {
   /// positions, as LIGGGHTS 3.8's neighbour build does (neigh_gran.cpp); others start
   /// from zero.
   void adopt(const NeighborList& nl, const ParticleStore& p, const ParticleRows& rows, const MinimumImage& box, const ForceSettings& s,
-             const CarriedHistories& carried, const std::vector<int64_t>& index_of_id,
+             const CarriedHistories& carried, const IdIndex& index_of_id,
              Scheduler& sched);
 
   /// The same state as touching_histories before the build and adopt after it, for a

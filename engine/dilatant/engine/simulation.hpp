@@ -90,8 +90,8 @@ class Simulation {
   double time() const { return time_; }
   int threads() const { return scheduler_.threads(); }
 
-  /// Current index of the particle with this id.
-  std::size_t index_of(int64_t id) const { return static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(id)]); }
+  /// Current index of the particle with this id (SimulationError if none has it).
+  std::size_t index_of(int64_t id) const;
 
   std::vector<PairContactRecord> pair_contact_records() const;
   /// How many pairs touch (the size of pair_contact_records, without building it).
@@ -140,7 +140,7 @@ class Simulation {
   ForceTaskPlan force_tasks_;  // built from neighbors_ after each build and load
   PairContacts pairs_;
   WallContacts wall_contacts_;
-  std::vector<int64_t> index_of_id_;
+  IdIndex id_index_;  // particle id -> index in store_
   AlignedVector<double> kick_v_, kick_w_;  // per particle, in store order
   std::vector<std::size_t> kinematic_;     // indices of the kinematic particles
   bool set_up_ = false;

@@ -37,10 +37,6 @@ DumpFrame read_dump(const std::string& path);
 /// The same from a stream; `path` names it in messages.
 DumpFrame read_dump(std::istream& in, const std::string& path);
 
-/// Throws SimulationError when the ids (id -> line) are too sparse for the particle
-/// index of Simulation (largest id >= 64 x atoms + 1024), naming the line.
-void check_id_density(const std::string& path, const DumpFrame& frame, const std::map<int64_t, std::size_t>& line_of);
-
 /// Writes one frame, columns `id type radius mass x y z vx vy vz omegax omegay omegaz`
 /// at full precision (%.17g), sorted by id.
 void write_dump(const std::string& path, const DumpFrame& frame);
