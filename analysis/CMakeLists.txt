@@ -29,8 +29,13 @@ else()
   target_link_libraries(dilatant_analysis PRIVATE ${HDF5_C_LIBRARIES})
 endif()
 
+# The command line's options, apart from main() for the fuzz target (fuzz/).
+add_library(dilatant_analyze_options STATIC app/analyze_options.cpp)
+target_include_directories(dilatant_analyze_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app)
+target_link_libraries(dilatant_analyze_options PUBLIC dilatant_analysis CLI11::CLI11 PRIVATE dilatant_warnings)
+
 add_executable(dilatant-analyze app/dilatant_analyze.cpp)
-target_link_libraries(dilatant-analyze PRIVATE dilatant_analysis CLI11::CLI11 dilatant_version dilatant_warnings)
+target_link_libraries(dilatant-analyze PRIVATE dilatant_analyze_options dilatant_version dilatant_warnings)
 # The plot script is found relative to the executable, in ../share/dilatant/ (the
 # install prefix's, or the build tree's copy made here), unless --plot-script says otherwise.
 configure_file(plot_profiles.py ${PROJECT_BINARY_DIR}/share/dilatant/plot_profiles.py COPYONLY)

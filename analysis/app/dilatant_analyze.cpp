@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <new>
 #include <iostream>
-#include <sstream>
 
+#include "analyze_options.hpp"
 #include "dilatant/analysis/pipeline.hpp"
 #include "dilatant/version.hpp"
 #include "plot_script_path.hpp"
@@ -55,77 +55,12 @@ void print_summary(const AnalysisResult& r, double seconds) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Coarse-grain dilatant frame files into phi, mu and I profiles, fit phi(I) and mu(I), plot"};
-  AnalysisConfig config;
-  std::string config_file, window, contact_stress, z_range;
-  double cutoff_diameters = 0, cutoff = 0, fit_i_min = 0, fit_i_max = 0;
-  std::size_t bootstrap = 0, positions = 0;
-  std::uint64_t seed = 0;
-  int threads = 0;
-  std::string layout, reference, python, plot_script = default_plot_script();
-
-  app.add_option("frames", config.inputs, "frame files (HDF5) or LIGGGHTS/LAMMPS dump custom files to analyse")
-      ->required()
-      ->check(CLI::ExistingFile);
-  std::string contact_keywords;
-  app.add_option("--contacts", config.contact_dumps,
-                 "dump local files of compute pair/gran/local, one per dump input, in order")
-      ->delimiter(',')
-      ->check(CLI::ExistingFile);
-  app.add_option("--contact-keywords", contact_keywords,
-                 "the compute pair/gran/local keywords, e.g. \"pos id force\" (default: from the column count)");
-  app.add_option("--wall-types", config.wall_types, "dump atom types that are wall particles")->delimiter(',');
-  app.add_option("--out", config.out_dir, "output directory")->required();
-  app.add_option("--config", config_file, "TOML file with [analysis], [layered], [hopper], [fit], [plot]")
-      ->check(CLI::ExistingFile);
-  app.add_option("--labels", config.labels, "series labels, one per frame file")->delimiter(',');
-  app.add_option("--window", window, "frames first:last (indices, last exclusive, negative from the end)");
-  app.add_option("--layout", layout, "probe layout: layered or hopper");
-  app.add_option("--cutoff-diameters", cutoff_diameters, "Lucy cutoff in mean diameters (default 3)");
-  app.add_option("--cutoff", cutoff, "Lucy cutoff in m (overrides --cutoff-diameters)");
-  app.add_option("--contact-stress", contact_stress, "line (exact branch integral, default) or point");
-  app.add_option("--positions", positions, "probe positions along z (default 30)");
-  app.add_option("--z-range", z_range, "layered: z_min:z_max in m (default: from the walls)");
-  app.add_option("--fit-I-min", fit_i_min, "fit only positions with I >= this");
-  app.add_option("--fit-I-max", fit_i_max, "fit only positions with I <= this");
-  app.add_option("--bootstrap", bootstrap, "bootstrap replicates (default 1000)");
-  app.add_option("--seed", seed, "bootstrap seed (default 1)");
-  app.add_option("--reference-fits", reference, "fits.json whose mu_s classifies points and whose lines are drawn");
-  app.add_option("--threads", threads, "worker threads (default: all cores)");
-  app.add_flag("--overwrite", config.overwrite, "replace existing outputs in --out");
-  app.add_flag("--plot", config.plot, "also draw the figures (runs plot_profiles.py)");
-  app.add_option("--python", python, "Python with matplotlib (default /usr/bin/python3)");
-  app.add_option("--plot-script", plot_script, "path to plot_profiles.py")->capture_default_str();
+  AnalyzeOptions options(app, default_plot_script());
   app.set_version_flag("--version", dilatant::version_line("dilatant-analyze"));
   CLI11_PARSE(app, argc, argv);
 
   try {
-    config.plot_script = plot_script;
-    if (!config_file.empty()) load_toml_config(config_file, config);
-    if (app.count("--window")) config.window = FrameWindow::parse(window);
-    if (app.count("--layout")) config.layout = layout;
-    if (app.count("--cutoff-diameters")) config.cutoff_diameters = cutoff_diameters;
-    if (app.count("--cutoff")) config.cutoff = cutoff;
-    if (app.count("--contact-stress")) config.contact_weight = parse_contact_weight(contact_stress);
-    if (app.count("--positions")) config.layered.positions = config.hopper.positions = positions;
-    if (app.count("--z-range")) {
-      const std::size_t colon = z_range.find(':');
-      if (colon == std::string::npos) throw std::invalid_argument("--z-range must be z_min:z_max");
-      config.layered.z_min = std::stod(z_range.substr(0, colon));
-      config.layered.z_max = std::stod(z_range.substr(colon + 1));
-    }
-    if (app.count("--fit-I-min")) config.fit_I_min = fit_i_min;
-    if (app.count("--fit-I-max")) config.fit_I_max = fit_i_max;
-    if (app.count("--bootstrap")) config.bootstrap.replicates = bootstrap;
-    if (app.count("--seed")) config.bootstrap.seed = seed;
-    if (app.count("--reference-fits")) config.reference_fits = reference;
-    if (app.count("--threads")) config.threads = threads;
-    if (app.count("--contact-keywords")) {
-      std::istringstream words(contact_keywords);
-      for (std::string w; words >> w;) config.contact_keywords.push_back(w);
-    }
-    if (app.count("--python")) config.python = python;
-    if (app.count("--plot-script")) config.plot_script = plot_script;
-    validate(config);
+    const AnalysisConfig config = options.resolve();
 
     const auto start = std::chrono::steady_clock::now();
     tbb::task_arena arena(config.threads > 0 ? config.threads : tbb::task_arena::automatic);

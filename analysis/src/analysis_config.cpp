@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <sstream>
+#include <type_traits>
 #include <stdexcept>
 #include <toml++/toml.h>
 
@@ -38,22 +40,68 @@ ContactWeight parse_contact_weight(const std::string& text) {
 namespace {
 
 // Checks that a table has only known keys, so a typo is an error, not a silent default.
-void check_keys(const toml::table& table, const std::string& where, const std::set<std::string>& known) {
+void check_keys(const toml::table& table, const std::string& path, const std::string& where,
+                const std::set<std::string>& known) {
   for (const auto& [key, value] : table) {
     if (known.count(std::string(key.str())) == 0) {
-      throw std::invalid_argument("config: unknown key '" + std::string(key.str()) + "' in [" + where + "]");
+      std::string names;
+      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+      throw std::invalid_argument("config " + path + ": unknown key '" + std::string(key.str()) + "' in [" + where +
+                                  "] (known: " + names + ")");
     }
   }
 }
 
 template <class T>
-void read(const toml::table& t, const char* key, T& into) {
-  if (const auto v = t[key].value<T>()) into = *v;
+const char* kind_of() {
+  if constexpr (std::is_same_v<T, bool>) return "true or false";
+  else if constexpr (std::is_same_v<T, std::string>) return "a string";
+  else if constexpr (std::is_same_v<T, double>) return "a number";
+  else if constexpr (std::is_same_v<T, int>) return "an integer from -2147483648 to 2147483647";
+  else return "an integer";
 }
-template <class T>
-void read(const toml::table& t, const char* key, std::optional<T>& into) {
-  if (const auto v = t[key].value<T>()) into = *v;
-}
+
+// One section of a TOML file: its keys read by type. A key given with a value of the
+// wrong type (a string for a number, 1e10 for a thread count) is an error naming the
+// file, the key, the value and the type wanted, not a silent default.
+class Section {
+ public:
+  Section(const toml::table& t, const std::string& path, const char* name) : t_(t), path_(path), name_(name) {}
+
+  template <class T>
+  std::optional<T> get(const char* key) const {
+    const toml::node* node = t_.get(key);
+    if (!node) return std::nullopt;
+    if (const auto v = node->value<T>()) return v;
+    fail(key, *node, kind_of<T>());
+  }
+  template <class T>
+  void read(const char* key, T& into) const {
+    if (const auto v = get<T>(key)) into = *v;
+  }
+  template <class T>
+  void read(const char* key, std::optional<T>& into) const {
+    if (const auto v = get<T>(key)) into = *v;
+  }
+  // A count: a non-negative integer (validate() checks its range).
+  void read_count(const char* key, std::size_t& into) const {
+    const auto v = get<std::int64_t>(key);
+    if (!v) return;
+    if (*v < 0) fail(key, *t_.get(key), "a non-negative integer");
+    into = static_cast<std::size_t>(*v);
+  }
+
+ private:
+  [[noreturn]] void fail(const char* key, const toml::node& node, const char* kind) const {
+    std::ostringstream value;
+    node.visit([&](const auto& n) { value << n; });
+    throw std::invalid_argument("config " + path_ + ": [" + name_ + "] " + key + " = " + value.str() + ": must be " +
+                                kind);
+  }
+  const toml::table& t_;
+  const std::string& path_;
+  std::string name_;
+};
 
 }  // namespace
 
@@ -64,47 +112,55 @@ void load_toml_config(const std::string& path, AnalysisConfig& c) {
   } catch (const toml::parse_error& e) {
     throw std::invalid_argument("config " + path + ": " + std::string(e.description()));
   }
-  check_keys(root, "root", {"analysis", "layered", "hopper", "fit", "plot"});
+  check_keys(root, path, "root", {"analysis", "layered", "hopper", "fit", "plot"});
+  for (const char* name : {"analysis", "layered", "hopper", "fit", "plot"})
+    if (root.get(name) && !root[name].is_table())
+      throw std::invalid_argument("config " + path + ": '" + name + "' must be a table ([" + name + "])");
   if (const toml::table* a = root["analysis"].as_table()) {
-    check_keys(*a, "analysis", {"layout", "cutoff_diameters", "cutoff", "contact_stress", "window", "threads"});
-    read(*a, "layout", c.layout);
-    read(*a, "cutoff_diameters", c.cutoff_diameters);
-    read(*a, "cutoff", c.cutoff);
-    if (const auto w = (*a)["contact_stress"].value<std::string>()) c.contact_weight = parse_contact_weight(*w);
-    if (const auto w = (*a)["window"].value<std::string>()) c.window = FrameWindow::parse(*w);
-    read(*a, "threads", c.threads);
+    check_keys(*a, path, "analysis", {"layout", "cutoff_diameters", "cutoff", "contact_stress", "window", "threads"});
+    const Section s(*a, path, "analysis");
+    s.read("layout", c.layout);
+    s.read("cutoff_diameters", c.cutoff_diameters);
+    s.read("cutoff", c.cutoff);
+    if (const auto w = s.get<std::string>("contact_stress")) c.contact_weight = parse_contact_weight(*w);
+    if (const auto w = s.get<std::string>("window")) c.window = FrameWindow::parse(*w);
+    s.read("threads", c.threads);
   }
   if (const toml::table* l = root["layered"].as_table()) {
-    check_keys(*l, "layered", {"positions", "points_x", "points_y", "z_min", "z_max", "wall_clearance_radii"});
-    if (const auto v = (*l)["positions"].value<std::int64_t>()) c.layered.positions = static_cast<std::size_t>(*v);
-    read(*l, "points_x", c.layered.points_x);
-    read(*l, "points_y", c.layered.points_y);
-    read(*l, "z_min", c.layered.z_min);
-    read(*l, "z_max", c.layered.z_max);
-    read(*l, "wall_clearance_radii", c.layered.wall_clearance_radii);
+    check_keys(*l, path, "layered", {"positions", "points_x", "points_y", "z_min", "z_max", "wall_clearance_radii"});
+    const Section s(*l, path, "layered");
+    s.read_count("positions", c.layered.positions);
+    s.read("points_x", c.layered.points_x);
+    s.read("points_y", c.layered.points_y);
+    s.read("z_min", c.layered.z_min);
+    s.read("z_max", c.layered.z_max);
+    s.read("wall_clearance_radii", c.layered.wall_clearance_radii);
   }
   if (const toml::table* h = root["hopper"].as_table()) {
-    check_keys(*h, "hopper", {"positions", "points_y", "x_axis", "outlet_z", "z_from", "z_to"});
-    if (const auto v = (*h)["positions"].value<std::int64_t>()) c.hopper.positions = static_cast<std::size_t>(*v);
-    read(*h, "points_y", c.hopper.points_y);
-    read(*h, "x_axis", c.hopper.x_axis);
-    read(*h, "outlet_z", c.hopper.outlet_z);
-    read(*h, "z_from", c.hopper.z_from);
-    read(*h, "z_to", c.hopper.z_to);
+    check_keys(*h, path, "hopper", {"positions", "points_y", "x_axis", "outlet_z", "z_from", "z_to"});
+    const Section s(*h, path, "hopper");
+    s.read_count("positions", c.hopper.positions);
+    s.read("points_y", c.hopper.points_y);
+    s.read("x_axis", c.hopper.x_axis);
+    s.read("outlet_z", c.hopper.outlet_z);
+    s.read("z_from", c.hopper.z_from);
+    s.read("z_to", c.hopper.z_to);
   }
   if (const toml::table* f = root["fit"].as_table()) {
-    check_keys(*f, "fit", {"I_min", "I_max", "bootstrap", "seed", "reference"});
-    read(*f, "I_min", c.fit_I_min);
-    read(*f, "I_max", c.fit_I_max);
-    if (const auto v = (*f)["bootstrap"].value<std::int64_t>()) c.bootstrap.replicates = static_cast<std::size_t>(*v);
-    if (const auto v = (*f)["seed"].value<std::int64_t>()) c.bootstrap.seed = static_cast<std::uint64_t>(*v);
-    read(*f, "reference", c.reference_fits);
+    check_keys(*f, path, "fit", {"I_min", "I_max", "bootstrap", "seed", "reference"});
+    const Section s(*f, path, "fit");
+    s.read("I_min", c.fit_I_min);
+    s.read("I_max", c.fit_I_max);
+    s.read_count("bootstrap", c.bootstrap.replicates);
+    if (const auto v = s.get<std::int64_t>("seed")) c.bootstrap.seed = static_cast<std::uint64_t>(*v);
+    s.read("reference", c.reference_fits);
   }
   if (const toml::table* p = root["plot"].as_table()) {
-    check_keys(*p, "plot", {"enabled", "python", "script"});
-    read(*p, "enabled", c.plot);
-    read(*p, "python", c.python);
-    read(*p, "script", c.plot_script);
+    check_keys(*p, path, "plot", {"enabled", "python", "script"});
+    const Section s(*p, path, "plot");
+    s.read("enabled", c.plot);
+    s.read("python", c.python);
+    s.read("script", c.plot_script);
   }
 }
 

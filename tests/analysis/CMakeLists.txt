@@ -17,6 +17,11 @@ target_include_directories(dilatant_analysis_tests PRIVATE ${CMAKE_CURRENT_SOURC
 target_compile_definitions(dilatant_analysis_tests PRIVATE DILATANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dilatant_analysis_tests DISCOVERY_TIMEOUT ${discovery_timeout})
 
+# dilatant-analyze's options, in process.
+add_executable(dilatant_analysis_options_tests options_test.cpp)
+target_link_libraries(dilatant_analysis_options_tests PRIVATE dilatant_analyze_options GTest::gtest_main dilatant_warnings)
+gtest_discover_tests(dilatant_analysis_options_tests DISCOVERY_TIMEOUT ${discovery_timeout})
+
 # Runs the executable (and the plot script when matplotlib is there).
 add_executable(dilatant_analysis_cli_tests cli_test.cpp)
 target_link_libraries(dilatant_analysis_cli_tests PRIVATE dilatant_analysis GTest::gtest_main dilatant_warnings)
