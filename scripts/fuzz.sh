@@ -13,7 +13,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${DILATANT_FUZZ_BUILD_DIR:-"$here/build-fuzz"}
 seconds=${FUZZ_SECONDS:-30}
-targets=(fuzz_config fuzz_dump fuzz_data_file fuzz_checkpoint)
+targets=(fuzz_config fuzz_dump fuzz_data_file fuzz_checkpoint fuzz_analysis_options)
 if ! command -v clang++-14 > /dev/null; then
   echo "fuzz.sh: clang++-14 not found; fuzzing skipped" >&2
   exit 0
