@@ -5,6 +5,8 @@ add_library(dilatant_io STATIC
   src/frame_index.cpp
   src/viewer_datasets.cpp
   src/space_reservation.cpp
+  src/write_failure.cpp
+  src/frame_rebuild.cpp
   src/xdmf_sidecar.cpp
   src/frame_writer.cpp
   src/frame_reader.cpp)

@@ -1,16 +1,23 @@
 #include "dilatant/io/frame_writer.hpp"
 
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 
 #include <algorithm>
 #include <vector>
 
 #include "dilatant/io/io_error.hpp"
 #include "frame_index.hpp"
+#include "frame_rebuild.hpp"
 #include "hdf5_access.hpp"
 #include "metadata_io.hpp"
 #include "space_reservation.hpp"
 #include "viewer_datasets.hpp"
+#include "write_failure.hpp"
 #include "xdmf_sidecar.hpp"
 
 namespace dilatant::io {
@@ -52,10 +59,37 @@ Handle crash_safe_access_plist() {
   return fapl;
 }
 
+constexpr unsigned frames_per_index_node = 1024;
+
 Handle no_space_reuse_create_plist() {
   Handle fcpl = plist_handle(H5Pcreate(H5P_FILE_CREATE));
   H5Pset_file_space_strategy(fcpl.get(), H5F_FSPACE_STRATEGY_NONE, false, 1);
+  // Room in one symbol-table node for the names of 1024 frames (lk = 512), so that a
+  // frame's link is one in-place rewrite of that node, not a node split
+  // (frame_index_layout below).
+  H5Pset_sym_k(fcpl.get(), 16, frames_per_index_node / 2);
   return fcpl;
+}
+
+// The /frames group: a symbol table whose name heap holds 4096 frames' names from the
+// start. A failed flush that had grown the heap (moved to a new block, the header
+// rewritten in place) or split an index node left the index unreadable, and with it
+// every frame (issue 15, found by failing each write of a run in turn,
+// tests/scenarios/write_failure_test.cpp). Sized so, a frame adds one name to the heap
+// and one entry to the node, each rewritten in place by a single write.
+Handle frame_index_layout() {
+  Handle gcpl = plist_handle(H5Pcreate(H5P_GROUP_CREATE));
+  H5Pset_local_heap_size_hint(gcpl.get(), 4096 * 16);  // 16 bytes per name ("0000000400" and its NUL, aligned)
+  return gcpl;
+}
+
+// A frame's group keeps its links in its own object header (the compact storage of
+// HDF5 1.8 groups, chosen by tracking the creation order), not in a symbol-table node
+// of the /frames group's size.
+Handle frame_group_layout() {
+  Handle gcpl = plist_handle(H5Pcreate(H5P_GROUP_CREATE));
+  H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED);
+  return gcpl;
 }
 
 void check_length(const std::string& file, std::int64_t step, const char* name, std::size_t actual,
@@ -112,7 +146,25 @@ struct FrameWriter::Impl {
   Handle frames;
   std::vector<XdmfFrame> written;
   std::uint64_t largest_growth = 0;  // the most one frame has added, a check on frame_bound
+  bool failed = false;  // a write failed after its space was claimed: detached (write_failure.hpp)
 };
+
+namespace {
+
+// HDF5's exit handler closes every file still open. A file whose flush failed cannot
+// be closed (HDF5 1.10 crashes in H5F__close_cb, at exit or in H5Fclose), so a failed
+// writer leaves its file open and the handler must not run: asked before the library
+// starts (a static initialiser of the writer's program). Every writer and reader
+// closes its files itself, so nothing else is left for the handler.
+[[maybe_unused]] const bool hdf5_exit_handler_off = H5dont_atexit() >= 0;
+
+// Made once the file is open, removed when it closes cleanly (frame_rebuild.hpp).
+void make_open_marker(const std::string& path) {
+  std::ofstream marker(open_marker_path(path), std::ios::trunc);
+  marker << "frames being written; removed when the writer closes the file cleanly\n";
+}
+
+}  // namespace
 
 FrameWriter::FrameWriter(const std::string& path, const RunMetadata& metadata, WriterOptions options)
     : impl_(std::make_unique<Impl>()) {
@@ -121,6 +173,8 @@ FrameWriter::FrameWriter(const std::string& path, const RunMetadata& metadata, W
   impl_->options = options;
   Handle fapl = crash_safe_access_plist();
 
+  if (options.mode == OpenMode::append && file_exists(path) && file_exists(open_marker_path(path)))
+    rebuild_frame_file(path, options.keep_frames_up_to, options);  // its last writer did not close it
   if (options.mode == OpenMode::append && file_exists(path)) {
     impl_->file = file_handle(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()));
     if (!impl_->file.valid()) throw IoError(path + ": cannot open for appending (not an HDF5 file?)");
@@ -153,6 +207,7 @@ FrameWriter::FrameWriter(const std::string& path, const RunMetadata& metadata, W
     reserve_space(impl_->file.get(), path, metadata_bound, "the frame index after dropping frames");
     if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path + ": cannot flush");
     release_unused_space(impl_->file.get());
+    make_open_marker(path);
     if (options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);
     return;
   }
@@ -163,16 +218,28 @@ FrameWriter::FrameWriter(const std::string& path, const RunMetadata& metadata, W
   impl_->file = file_handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
   if (!impl_->file.valid()) throw IoError(path + ": cannot create file");
   write_metadata(impl_->file.get(), path, metadata);
-  impl_->frames =
-      group_handle(H5Gcreate2(impl_->file.get(), frames_group_name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  impl_->frames = group_handle(
+      H5Gcreate2(impl_->file.get(), frames_group_name, H5P_DEFAULT, frame_index_layout().get(), H5P_DEFAULT));
   if (!impl_->frames.valid()) throw IoError(path + ": /frames: cannot create group");
   reserve_space(impl_->file.get(), path, metadata_bound, "the file's metadata");
   if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path + ": cannot flush");
   release_unused_space(impl_->file.get());
+  make_open_marker(path);
   if (options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);
 }
 
-FrameWriter::~FrameWriter() = default;
+FrameWriter::~FrameWriter() {
+  if (!impl_ || !impl_->file.valid()) return;
+  if (impl_->failed) {
+    // Closing a file whose flush failed crashes HDF5 1.10: it stays open (see
+    // hdf5_exit_handler_off above), detached from the disk; the marker stays.
+    impl_->frames.release();
+    impl_->file.release();
+    return;
+  }
+  impl_->frames.reset();
+  if (H5Fclose(impl_->file.release()) >= 0) std::remove(open_marker_path(impl_->path).c_str());
+}
 
 void FrameWriter::append(const Frame& f) {
   const std::string& path = impl_->path;
@@ -188,9 +255,31 @@ void FrameWriter::append(const Frame& f) {
   haddr_t before = 0;
   H5Fget_eoa(impl_->file.get(), &before);
   reserve_space(impl_->file.get(), path, need, "the frame at step " + std::to_string(f.step));
+  try {
+    write_frame_group(f);
+  } catch (const IoError& e) {
+    // Past the reservation: HDF5 may have written part of the frame. Nothing more may
+    // reach the file (write_failure.hpp); a resume rebuilds it (frame_rebuild.hpp).
+    impl_->failed = true;
+    detach_from_disk(impl_->file.get());
+    throw IoError(std::string(e.what()) + "; the frames stored before it stay readable (--resume continues from the "
+                                          "last checkpoint)");
+  }
+  check_still_at_path(impl_->file.get(), path);
+  haddr_t after = 0;
+  H5Fget_eoa(impl_->file.get(), &after);
+  impl_->largest_growth = std::max<std::uint64_t>(impl_->largest_growth, after - before);
+  release_unused_space(impl_->file.get());
+
+  impl_->written.push_back({f.step, f.time, f.id.size(), f.contact_ids.size(), impl_->options.write_xdmf});
+  if (impl_->options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);
+}
+
+void FrameWriter::write_frame_group(const Frame& f) {
+  const std::string& path = impl_->path;
   const std::string name = frame_group_name(f.step);
-  Handle group =
-      group_handle(H5Gcreate2(impl_->frames.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  Handle group = group_handle(
+      H5Gcreate2(impl_->frames.get(), name.c_str(), H5P_DEFAULT, frame_group_layout().get(), H5P_DEFAULT));
   const Location at{group.get(), path, std::string("/") + frames_group_name + "/" + name};
   if (!group.valid()) at.fail("", "cannot create frame group");
   const DatasetLayout layout{impl_->options.deflate_level};
@@ -218,14 +307,10 @@ void FrameWriter::append(const Frame& f) {
   }
   write_attribute(at, "time", f.time);  // last: marks the frame complete
   group.reset();
-  if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path + ": cannot flush");
-  haddr_t after = 0;
-  H5Fget_eoa(impl_->file.get(), &after);
-  impl_->largest_growth = std::max<std::uint64_t>(impl_->largest_growth, after - before);
-  release_unused_space(impl_->file.get());
-
-  impl_->written.push_back({f.step, f.time, f.id.size(), f.contact_ids.size(), impl_->options.write_xdmf});
-  if (impl_->options.write_xdmf) write_xdmf_sidecar(xdmf_path(), base_name(path), impl_->written);
+  if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) {
+    const int error = errno;  // the driver's failed write's
+    throw IoError(path + ": cannot write the frame at step " + std::to_string(f.step) + " (" + std::strerror(error) + ")");
+  }
 }
 
 std::size_t FrameWriter::frame_count() const { return impl_->written.size(); }

@@ -26,6 +26,8 @@ class Handle {
 
   hid_t get() const { return id_; }
   bool valid() const { return id_ >= 0; }
+  /// Gives up ownership: the caller closes the id.
+  hid_t release() { return std::exchange(id_, -1); }
   void reset() {
     if (id_ >= 0 && closer_ != nullptr) closer_(id_);
     id_ = -1;

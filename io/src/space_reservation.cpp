@@ -12,14 +12,13 @@
 
 namespace dilatant::io::detail {
 
-namespace {
-
-// The file descriptor of the sec2 (POSIX) driver the writer uses; -1 for another driver.
 int descriptor_of(hid_t file) {
   void* handle = nullptr;
   if (H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) < 0 || handle == nullptr) return -1;
   return *static_cast<int*>(handle);
 }
+
+namespace {
 
 std::uint64_t end_of_allocation(hid_t file) {
   haddr_t eoa = 0;

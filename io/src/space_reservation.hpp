@@ -16,6 +16,9 @@
 
 namespace dilatant::io::detail {
 
+/// The file descriptor of the sec2 (POSIX) driver the writer uses; -1 for another driver.
+int descriptor_of(hid_t file);
+
 /// Throws IoError naming `path`, the bytes asked for and the reason (no space, file
 /// size limit), with the file unchanged. `what` names the write ("the frame at step 40").
 void reserve_space(hid_t file, const std::string& path, std::uint64_t bytes, const std::string& what);

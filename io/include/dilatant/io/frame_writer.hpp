@@ -42,6 +42,8 @@ class FrameWriter {
   std::string xdmf_path() const;
 
  private:
+  void write_frame_group(const Frame& frame);  // the frame's group and datasets, then the flush
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
