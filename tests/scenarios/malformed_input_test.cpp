@@ -151,6 +151,16 @@ TEST(MalformedInput, BadNumbersInDumps) {
                  {"in.data:12: y 'inf' is not a finite number"});
 }
 
+TEST(MalformedInput, BadNumbersInDataFiles) {
+  ScratchDir dir;
+  const std::string row = "\n2 1 0.0008 2500";
+  expect_refused(box_with_data(dir, edited(good_data, row, "\n2 1 0 2500")), {"in.data:12: diameter 0 must be positive"});
+  expect_refused(box_with_data(dir, edited(good_data, row, "\n2 1 nan 2500")), {"in.data:12: diameter 'nan' is not a finite number"});
+  expect_refused(box_with_data(dir, edited(good_data, row, "\n2 1 0.0008 -5")), {"in.data:12: density -5 must be positive"});
+  expect_refused(box_with_data(dir, edited(good_data, row, "\n-1 1 0.0008 2500")), {"in.data:12: atom id -1 must be positive"});
+  expect_refused(box_with_data(dir, edited(good_data, row, "\n1 1 0.0008 2500")), {"in.data:12: atom id 1 appears twice"});
+}
+
 TEST(MalformedInput, ConfigValuesMisreportedBefore) {
   ScratchDir dir;
   const std::string out = "--out " + (dir / "out") + " --quiet ";

@@ -154,7 +154,9 @@ TEST(Restart, OverwriteWithABadImportLosesNothing) {
   ScratchDir dir;
   const std::string out = " --out " + (dir / "a") + " --quiet";
   ASSERT_EQ(run(dir, "dilatant-box", out + " --set particles.count=50 --duration 0.001").exit_code, 0);
-  const std::string frames = read_text(dir / "a/frames.h5"), config = read_text(dir / "a/config.toml");
+  const std::string frames = read_text(dir / "a/frames.h5"), config = read_text(dir / "a/config.toml"),
+                    final_dump = read_text(dir / "a/final.dump");
+  ASSERT_FALSE(final_dump.empty());
   {
     std::ofstream bad(dir / "bad.data");
     bad << "LIGGGHTS data file\n\n2 atoms\n1 atom types\n0 0.01 xlo xhi\n0 0.01 ylo yhi\n0 0.01 zlo zhi\n\n"
@@ -166,6 +168,13 @@ TEST(Restart, OverwriteWithABadImportLosesNothing) {
   EXPECT_NE(failed.err.find("bad.data:12: atom id 1 appears twice"), std::string::npos) << failed.err;
   EXPECT_EQ(read_text(dir / "a/frames.h5"), frames);
   EXPECT_EQ(read_text(dir / "a/config.toml"), config);
+  EXPECT_EQ(read_text(dir / "a/final.dump"), final_dump);
+  // A bad config value with --overwrite: refused before anything is touched.
+  const Result bad_config = run(dir, "dilatant-box", out + " --overwrite --set material.restitution=1.5");
+  EXPECT_EQ(bad_config.exit_code, 1);
+  EXPECT_NE(bad_config.err.find("key 'material.restitution' = 1.5"), std::string::npos) << bad_config.err;
+  EXPECT_EQ(read_text(dir / "a/frames.h5"), frames);
+  EXPECT_EQ(read_text(dir / "a/final.dump"), final_dump);
 }
 
 }  // namespace
