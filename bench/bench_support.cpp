@@ -10,6 +10,7 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#include "dilatant/common/constants.hpp"
 #include "dilatant/engine/error.hpp"
 #include "dilatant/kernels/material.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
@@ -48,7 +49,7 @@ bool read_cached(const std::string& path, ShearedBed& bed) {
     for (const DumpParticle& d : f.particles)
       if (d.type == top_wall_type) bed.top_z = std::min(bed.top_z, d.particle.position.z);
     return true;
-  } catch (const SimulationError& e) {
+  } catch (const Error& e) {
     std::fprintf(stderr, "dilatant bench: cannot use the cached bed (%s): rebuilding it\n", e.what());
     return false;
   }
@@ -89,7 +90,7 @@ ShearedBed load_or_build_bed() {
     d.type = bed_type(bed, p);
     // The dump needs a mass (the reader refuses 0); read_cached takes it from the
     // density again, as the bed's particles (mass 0) do.
-    d.mass = 4.0 * std::acos(-1.0) / 3.0 * p.radius * p.radius * p.radius * Material{}.density;
+    d.mass = 4.0 * pi / 3.0 * p.radius * p.radius * p.radius * Material{}.density;
     f.particles.push_back(d);
   }
   // Write to a temporary name and rename, so a concurrent reader never sees half a file.

@@ -174,7 +174,7 @@ void prepare_box(Workload& w, int threads) {
       w.cache_path = path;
       box_setup_from(w, f);
       return;
-    } catch (const SimulationError& e) {
+    } catch (const Error& e) {
       std::fprintf(stderr, "dilatant bench: box_planar: cannot use %s (%s)\n", path.c_str(), e.what());
     }
   }
@@ -226,7 +226,7 @@ bool read_cache(Workload& w, const Recipe& r) {
     w.origin = "dilatant";
     w.cache_path = dump;
     return true;
-  } catch (const SimulationError& e) {
+  } catch (const Error& e) {
     std::fprintf(stderr, "dilatant bench: %s: cannot use the cache (%s): preparing again\n", w.name.c_str(),
                  e.what());
     return false;

@@ -52,7 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       state.domain();
       state.walls();
     }
-  } catch (const dilatant::SimulationError&) {
+  } catch (const dilatant::Error&) {
   }
   return 0;
 }

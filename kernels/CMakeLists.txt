@@ -6,4 +6,4 @@ target_include_directories(dilatant_kernels INTERFACE $<BUILD_INTERFACE:${CMAKE_
 # An installed consumer compiles these headers too: same instruction set, no FMA
 # contraction, or its kernels would not be this build's (cmake/SimdArch.cmake).
 target_compile_options(dilatant_kernels INTERFACE $<INSTALL_INTERFACE:${DILATANT_ARCH_FLAGS};-ffp-contract=off>)
-target_link_libraries(dilatant_kernels INTERFACE xsimd)
+target_link_libraries(dilatant_kernels INTERFACE dilatant_common xsimd)

@@ -11,7 +11,7 @@
 #include <map>
 #include <sstream>
 
-#include "dilatant/engine/error.hpp"
+#include "dilatant/common/error.hpp"
 
 namespace dilatant {
 
@@ -112,17 +112,17 @@ void write_bed(const std::string& path, const std::string& scenario, const std::
     const std::string h = head.str();
     out.write(h.data(), static_cast<std::streamsize>(h.size()));
     out.write(reinterpret_cast<const char*>(records.data()), static_cast<std::streamsize>(bytes));
-    if (!out.flush()) throw SimulationError(tmp + ": cannot write the bed");
+    if (!out.flush()) throw IoError(tmp + ": cannot write the bed");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw SimulationError(path + ": cannot rename the bed into place: " + ec.message());
+  if (ec) throw IoError(path + ": cannot rename the bed into place: " + ec.message());
 }
 
 BedFile read_bed(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SimulationError(path + ": cannot open the bed file");
-  auto fail = [&](const std::string& what) { return SimulationError(path + ": not a usable bed file: " + what); };
+  if (!in) throw InputError(path + ": cannot open the bed file");
+  auto fail = [&](const std::string& what) { return InputError(path + ": not a usable bed file: " + what); };
   std::string word, line;
   int version = 0;
   if (!(in >> word >> version) || word != "dilatant-bed") throw fail("no 'dilatant-bed' header");

@@ -1,3 +1,4 @@
+#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/box.hpp"
 
 #include <algorithm>
@@ -12,7 +13,6 @@ namespace dilatant {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 
 Vec3d vec(const Real3& a) { return {a[0], a[1], a[2]}; }
 

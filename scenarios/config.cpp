@@ -241,6 +241,7 @@ std::string Config::describe(const std::string& name) const {
 
 void Config::check(const ConfigKey& key, const ConfigValue& v, const std::string& source) const {
   const std::string where = source + ": key '" + key.name + "' = " + to_toml_value(v) + ": ";
+  const InputError::Where at{source, key.name, 0, to_toml_value(v)};
   double number = 0;
   if (std::holds_alternative<double>(v)) number = std::get<double>(v);
   if (std::holds_alternative<int64_t>(v)) number = static_cast<double>(std::get<int64_t>(v));
@@ -249,30 +250,30 @@ void Config::check(const ConfigKey& key, const ConfigValue& v, const std::string
     const Range& r = key.range;
     if (v.index() == 1 && !r.lo_open && !r.hi_open && r.lo > -1e308 && r.hi < 1e308)
       throw ConfigError(where + key.help + " must be an integer from " + std::to_string(std::llround(r.lo)) +
-                        " to " + std::to_string(std::llround(r.hi)));
+                        " to " + std::to_string(std::llround(r.hi)), at);
     if (v.index() == 1 && !r.lo_open && r.lo > -1e308 && r.hi >= 1e308)
       throw ConfigError(where + key.help + " must be an integer >= " + std::to_string(std::llround(r.lo)) +
-                        ", got " + to_toml_value(v));
+                        ", got " + to_toml_value(v), at);
     throw ConfigError(where + key.help + " must be " + r.describe() +
-                      (key.unit.empty() || key.unit == "1" ? "" : " " + key.unit));
+                      (key.unit.empty() || key.unit == "1" ? "" : " " + key.unit), at);
   }
   if (v.index() == 4) {
     for (double c : std::get<Real3>(v))
-      if (!std::isfinite(c)) throw ConfigError(where + "components must be finite numbers");
+      if (!std::isfinite(c)) throw ConfigError(where + "components must be finite numbers", at);
   }
   if (auto s = std::get_if<std::string>(&v); s && !key.choices.empty()) {
     bool ok = false;
     std::string list;
     for (const std::string& c : key.choices) ok |= c == *s, list += (list.empty() ? "" : ", ") + c;
-    if (!ok) throw ConfigError(where + "allowed: " + list);
+    if (!ok) throw ConfigError(where + "allowed: " + list, at);
   }
   if (auto w = std::get_if<std::vector<PlaneWallSpec>>(&v)) {
     for (const PlaneWallSpec& p : *w) {
       for (const Vec3d& c : {p.point, p.normal, p.velocity})
         if (!(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)))
-          throw ConfigError(where + "a wall's point, normal and velocity must be finite numbers");
+          throw ConfigError(where + "a wall's point, normal and velocity must be finite numbers", at);
       if (p.normal.x == 0 && p.normal.y == 0 && p.normal.z == 0)
-        throw ConfigError(where + "a wall normal must not be zero");
+        throw ConfigError(where + "a wall normal must not be zero", at);
     }
   }
 }

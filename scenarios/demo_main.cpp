@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
       dilatant::write_dump(dump, f);
       std::printf("wrote %s\n", dump.c_str());
     }
-  } catch (const dilatant::SimulationError& e) {
+  } catch (const dilatant::Error& e) {
     std::fprintf(stderr, "dilatant-demo: %s\n", e.what());
     return 1;
   }

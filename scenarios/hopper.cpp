@@ -1,3 +1,4 @@
+#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/hopper.hpp"
 
 #include <algorithm>
@@ -16,7 +17,6 @@ namespace dilatant {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 
 struct HopperShape {
   double outlet = 0, tan_angle = 0, wall_height = 0, depth = 0;

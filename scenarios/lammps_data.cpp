@@ -8,40 +8,17 @@
 #include <sstream>
 #include <vector>
 
-#include "dilatant/engine/error.hpp"
+#include "dilatant/common/constants.hpp"  // pi: MY_PI of LAMMPS
+#include "dilatant/common/error.hpp"
+#include "dilatant/common/text_number.hpp"
 
 namespace dilatant {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what) {
-  throw SimulationError(path + ":" + std::to_string(line) + ": " + what);
-}
-
-double number(const std::string& path, std::size_t line, const std::string& text, const char* what) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) {
-      if (!std::isfinite(v)) fail(path, line, std::string(what) + " '" + text + "' is not a finite number");
-      return v;
-    }
-  } catch (const std::out_of_range&) {
-    fail(path, line, std::string(what) + " '" + text + "' is not a finite number");
-  } catch (const std::invalid_argument&) {
-  }
-  fail(path, line, std::string(what) + " '" + text + "' is not a number");
-}
-
-long long integer(const std::string& path, std::size_t line, const std::string& text, const char* what) {
-  try {
-    std::size_t used = 0;
-    const long long v = std::stoll(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
-  fail(path, line, std::string(what) + " '" + text + "' is not an integer");
-}
+using text::fail;
+using text::integer;
+using text::number;
 
 // The whitespace-separated words of a line before any '#' (what `>>` into strings
 // splits, without a stream per line: 55 ms less of the 625 ms start of a run from a
@@ -68,16 +45,15 @@ std::string join(const std::vector<std::string>& t) {
 
 DumpFrame read_data_file(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw SimulationError(path + ": cannot open data file");
+  if (!in) throw InputError(path + ": cannot open data file");
   return read_data_file(in, path);
 }
 
 DumpFrame read_data_file(std::istream& in, const std::string& path) {
-  constexpr double pi = 3.14159265358979323846;  // MY_PI of LAMMPS
   DumpFrame frame;
   std::string text;
   std::size_t line = 0;
-  if (!std::getline(in, text)) throw SimulationError(path + ": empty data file (expected a title line)");
+  if (!std::getline(in, text)) throw InputError(path + ": empty data file (expected a title line)");
   ++line;  // the title line is a comment
 
   long long natoms = -1, ntypes = 1;
@@ -194,7 +170,7 @@ DumpFrame read_data_file(std::istream& in, const std::string& path) {
                                        "(Atoms, Velocities)");
     }
   }
-  if (!have_atoms) throw SimulationError(path + ": no 'Atoms' section found");
+  if (!have_atoms) throw InputError(path + ": no 'Atoms' section found");
   check_id_density(path, frame, line_of);
   for (const auto& [id, v] : velocities) {
     const auto it = index.find(id);
@@ -211,14 +187,13 @@ DumpFrame read_data_file(std::istream& in, const std::string& path) {
 namespace dilatant {
 
 namespace {
-constexpr double lammps_pi = 3.14159265358979323846;  // MY_PI of LAMMPS
 double lammps_mass(double radius, double density) {
-  return 4.0 * lammps_pi / 3.0 * radius * radius * radius * density;  // as atom_vec_sphere's data_atom
+  return 4.0 * pi / 3.0 * radius * radius * radius * density;  // as atom_vec_sphere's data_atom
 }
 }  // namespace
 
 double density_for_mass(double radius, double mass) {
-  const double quotient = mass / (4.0 * lammps_pi / 3.0 * radius * radius * radius);
+  const double quotient = mass / (4.0 * pi / 3.0 * radius * radius * radius);
   // The quotient's rounding and the product's can differ by an ulp or two either way.
   double candidate = quotient;
   for (int k = 0; k < 4; ++k) candidate = std::nextafter(candidate, -INFINITY);
@@ -231,16 +206,16 @@ void write_data_file(const std::string& path, const DumpFrame& frame, const std:
   int types = 1;
   for (const DumpParticle& d : frame.particles) {
     if (d.particle.id < 1)
-      throw SimulationError(path + ": atom id " + std::to_string(d.particle.id) +
+      throw InputError(path + ": atom id " + std::to_string(d.particle.id) +
                             " must be >= 1 for LIGGGHTS (number the ids from one first)");
-    if (d.type < 1) throw SimulationError(path + ": atom type " + std::to_string(d.type) + " must be >= 1");
+    if (d.type < 1) throw InputError(path + ": atom type " + std::to_string(d.type) + " must be >= 1");
     if (!(d.particle.radius > 0) || !(d.mass > 0))
-      throw SimulationError(path + ": atom id " + std::to_string(d.particle.id) + " needs a positive radius and mass");
+      throw InputError(path + ": atom id " + std::to_string(d.particle.id) + " needs a positive radius and mass");
     types = std::max(types, d.type);
   }
   const std::string tmp = path + ".tmp";
   FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw SimulationError(path + ": cannot write data file");
+  if (!f) throw IoError(path + ": cannot write data file");
   std::vector<const DumpParticle*> order;
   for (const DumpParticle& p : frame.particles) order.push_back(&p);
   std::sort(order.begin(), order.end(), [](auto a, auto b) { return a->particle.id < b->particle.id; });
@@ -264,7 +239,7 @@ void write_data_file(const std::string& path, const DumpFrame& frame, const std:
   }
   // A temporary name and a rename, so a failed write never leaves half a file.
   if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw SimulationError(path + ": writing the data file failed");
+    throw IoError(path + ": writing the data file failed");
 }
 
 }  // namespace dilatant

@@ -7,30 +7,15 @@
 #include <map>
 #include <sstream>
 
-#include "dilatant/engine/error.hpp"
+#include "dilatant/common/error.hpp"
+#include "dilatant/common/text_number.hpp"
 
 namespace dilatant {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what) {
-  throw SimulationError(path + ":" + std::to_string(line) + ": " + what);
-}
-
-double number(const std::string& path, std::size_t line, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) {
-      if (!std::isfinite(v)) fail(path, line, "'" + text + "' is not a finite number");
-      return v;
-    }
-  } catch (const std::out_of_range&) {
-    fail(path, line, "'" + text + "' is not a finite number");
-  } catch (const std::invalid_argument&) {
-  }
-  fail(path, line, "'" + text + "' is not a number");
-}
+using text::fail;
+using text::number;
 
 // A whole number in [lo, hi], written as an integer or as a float with no fraction
 // (LAMMPS writes ids and types as integers; a converted file may say 1.0).
@@ -52,7 +37,7 @@ void check_id_density(const std::string& path, const DumpFrame& frame, const std
   const auto largest = line_of.rbegin();
   const uint64_t allowed = 64 * static_cast<uint64_t>(frame.particles.size()) + 1024;
   if (largest != line_of.rend() && static_cast<uint64_t>(largest->first) >= allowed)
-    throw SimulationError(path + ":" + std::to_string(largest->second) + ": atom id " + std::to_string(largest->first) +
+    throw InputError(path + ":" + std::to_string(largest->second) + ": atom id " + std::to_string(largest->first) +
                           " is too sparse for " + std::to_string(frame.particles.size()) +
                           " atoms: ids must be below 64 x atoms + 1024 = " + std::to_string(allowed) +
                           " (renumber them)");
@@ -60,7 +45,7 @@ void check_id_density(const std::string& path, const DumpFrame& frame, const std
 
 DumpFrame read_dump(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw SimulationError(path + ": cannot open dump file");
+  if (!in) throw InputError(path + ": cannot open dump file");
   return read_dump(in, path);
 }
 
@@ -139,8 +124,8 @@ DumpFrame read_dump(std::istream& in, const std::string& path) {
       break;
     }
   }
-  if (!have_atoms) throw SimulationError(path + ": no 'ITEM: ATOMS' section found");
-  if (frame.particles.empty()) throw SimulationError(path + ": no atoms (ITEM: NUMBER OF ATOMS missing before ITEM: ATOMS)");
+  if (!have_atoms) throw InputError(path + ": no 'ITEM: ATOMS' section found");
+  if (frame.particles.empty()) throw InputError(path + ": no atoms (ITEM: NUMBER OF ATOMS missing before ITEM: ATOMS)");
   check_id_density(path, frame, first_line);
   return frame;
 }
@@ -148,7 +133,7 @@ DumpFrame read_dump(std::istream& in, const std::string& path) {
 void write_dump(const std::string& path, const DumpFrame& frame) {
   const std::string tmp = path + ".tmp";
   FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw SimulationError(path + ": cannot write dump file");
+  if (!f) throw IoError(path + ": cannot write dump file");
   std::vector<const DumpParticle*> order;
   for (const DumpParticle& p : frame.particles) order.push_back(&p);
   std::sort(order.begin(), order.end(), [](auto a, auto b) { return a->particle.id < b->particle.id; });
@@ -168,7 +153,7 @@ void write_dump(const std::string& path, const DumpFrame& frame) {
   // Written to a temporary name and renamed, so a killed run never leaves half a file.
   if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());  // no stray half file beside the target
-    throw SimulationError(path + ": writing the dump file failed");
+    throw IoError(path + ": writing the dump file failed");
   }
 }
 

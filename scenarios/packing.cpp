@@ -1,3 +1,4 @@
+#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/packing.hpp"
 
 #include "dilatant/scenarios/stop_request.hpp"
@@ -8,7 +9,7 @@
 #include <unordered_map>
 
 #include "dilatant/engine/error.hpp"
-#include "dilatant/scenarios/counter_rng.hpp"
+#include "dilatant/common/counter_rng.hpp"
 
 namespace dilatant {
 
@@ -179,7 +180,6 @@ void set_compaction_velocities(std::vector<ParticleInit>& particles, double dura
 }
 
 double solid_volume(const std::vector<ParticleInit>& particles) {
-  const double pi = 3.14159265358979323846;
   double v = 0;
   for (const ParticleInit& p : particles) v += 4.0 / 3.0 * pi * p.radius * p.radius * p.radius;
   return v;

@@ -1,3 +1,4 @@
+#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/particle_wall_cell.hpp"
 
 #include <algorithm>
@@ -13,7 +14,6 @@ namespace dilatant {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 
 // Sums over one wall's particles, in id order (independent of the engine's ordering).
 struct WallSums {

@@ -1,3 +1,4 @@
+#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/run_parameters.hpp"
 
 #include <cmath>
@@ -8,7 +9,6 @@
 namespace dilatant {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 
 std::string fmt4(double v) {
   char buf[64];

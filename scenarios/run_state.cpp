@@ -9,26 +9,26 @@
 #include <sstream>
 
 #include "dilatant/engine/binary_stream.hpp"
-#include "dilatant/engine/error.hpp"
+#include "dilatant/common/error.hpp"
 
 namespace dilatant {
 
 double RunState::get(const std::string& key) const {
   auto it = numbers_.find(key);
-  if (it == numbers_.end()) throw SimulationError(source_ + ": run state has no value '" + key + "'");
+  if (it == numbers_.end()) throw InputError(source_ + ": run state has no value '" + key + "'");
   return it->second;
 }
 
 int64_t RunState::get_int(const std::string& key) const {
   auto it = integers_.find(key);
-  if (it == integers_.end()) throw SimulationError(source_ + ": run state has no integer '" + key + "'");
+  if (it == integers_.end()) throw InputError(source_ + ": run state has no integer '" + key + "'");
   return it->second;
 }
 
 int64_t RunState::get_int(const std::string& key, int64_t lo, int64_t hi) const {
   const int64_t v = get_int(key);
   if (v < lo || v > hi)
-    throw SimulationError(source_ + ": corrupt run state: '" + key + "' = " + std::to_string(v) + ", allowed " +
+    throw InputError(source_ + ": corrupt run state: '" + key + "' = " + std::to_string(v) + ", allowed " +
                           std::to_string(lo) + ".." + std::to_string(hi));
   return v;
 }
@@ -39,13 +39,13 @@ void RunState::set_vec(const std::string& key, const Vec3d& v) {
 Vec3d RunState::get_vec(const std::string& key) const {
   const Vec3d v{get(key + ".x"), get(key + ".y"), get(key + ".z")};
   if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)))
-    throw SimulationError(source_ + ": corrupt run state: '" + key + "' is not finite");
+    throw InputError(source_ + ": corrupt run state: '" + key + "' is not finite");
   return v;
 }
 
 const std::string& RunState::get_text(const std::string& key) const {
   auto it = texts_.find(key);
-  if (it == texts_.end()) throw SimulationError(source_ + ": run state has no text '" + key + "'");
+  if (it == texts_.end()) throw InputError(source_ + ": run state has no text '" + key + "'");
   return it->second;
 }
 
@@ -62,7 +62,7 @@ Domain RunState::domain() const {
   d.hi = get_vec("domain.hi");
   const Vec3d l = d.hi - d.lo;
   if (!(l.x > 0 && l.y > 0 && l.z > 0 && std::isfinite(l.x) && std::isfinite(l.y) && std::isfinite(l.z)))
-    throw SimulationError(source_ + ": corrupt run state: the domain's hi must exceed its lo, finite");
+    throw InputError(source_ + ": corrupt run state: the domain's hi must exceed its lo, finite");
   for (int a = 0; a < 3; ++a) d.periodic[static_cast<std::size_t>(a)] = get_int("domain.periodic." + std::to_string(a)) != 0;
   return d;
 }
@@ -120,15 +120,15 @@ void RunState::save(const std::string& path) const {
   text += buf;
   const std::string tmp = path + ".tmp";
   FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw SimulationError(tmp + ": cannot write run state");
+  if (!f) throw IoError(tmp + ": cannot write run state");
   const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   if (std::fclose(f) != 0 || !written || std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw SimulationError(path + ": writing the run state failed");
+    throw IoError(path + ": writing the run state failed");
 }
 
 RunState RunState::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SimulationError(path + ": cannot open run state");
+  if (!in) throw InputError(path + ": cannot open run state");
   std::ostringstream all;
   all << in.rdbuf();
   return parse(all.str(), path);
@@ -137,12 +137,12 @@ RunState RunState::load(const std::string& path) {
 RunState RunState::parse(const std::string& text, const std::string& path) {
   const std::size_t tag = text.rfind(checksum_tag);
   if (tag == std::string::npos || (tag > 0 && text[tag - 1] != '\n'))
-    throw SimulationError(path + ": corrupt run state (no checksum line)");
+    throw InputError(path + ": corrupt run state (no checksum line)");
   const std::string stored = text.substr(tag + std::strlen(checksum_tag));
   char want[32];
   std::snprintf(want, sizeof want, "%016llx\n",
                 static_cast<unsigned long long>(text_checksum(text.substr(0, tag))));
-  if (stored != want) throw SimulationError(path + ": corrupt run state (checksum mismatch)");
+  if (stored != want) throw InputError(path + ": corrupt run state (checksum mismatch)");
   RunState s;
   s.source_ = path;
   std::istringstream in(text.substr(0, tag));
@@ -152,7 +152,7 @@ RunState RunState::parse(const std::string& text, const std::string& path) {
     std::istringstream row(line);
     std::string key, kind, value;
     if (!(row >> key >> kind >> value) || (kind != "f" && kind != "i" && kind != "s"))
-      throw SimulationError(path + ":" + std::to_string(n) + ": corrupt run state line");
+      throw InputError(path + ":" + std::to_string(n) + ": corrupt run state line");
     if (kind == "s") {
       s.texts_[key] = line.substr(key.size() + 3);
       continue;
@@ -162,7 +162,7 @@ RunState RunState::parse(const std::string& text, const std::string& path) {
     if (kind == "f") s.numbers_[key] = std::strtod(value.c_str(), &end);
     else s.integers_[key] = std::strtoll(value.c_str(), &end, 10);
     if (!end || *end != '\0' || errno == ERANGE)
-      throw SimulationError(path + ":" + std::to_string(n) + ": corrupt number");
+      throw InputError(path + ":" + std::to_string(n) + ": corrupt number");
   }
   return s;
 }

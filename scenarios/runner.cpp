@@ -14,7 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "dilatant/engine/error.hpp"
+#include "dilatant/common/error.hpp"
 #include "dilatant/io/frame_writer.hpp"
 #include "dilatant/io/io_error.hpp"
 #include "dilatant/kernels/simd.hpp"
@@ -201,7 +201,7 @@ ScenarioSetup Run::build_initial_state() {
         return scenario_.from_bed(*bed_, config_, params_);
       }
       say("warning: " + cached + " holds another preparation (a hash collision?); preparing anew");
-    } catch (const SimulationError& e) {
+    } catch (const Error& e) {  // an unreadable or corrupt cache entry
       say(std::string("warning: ") + e.what() + "; preparing anew");
     }
   }
@@ -452,21 +452,15 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
     scenario.check_output(config, paths.dir);
     Run run(scenario, config, params, paths, o);
     return run.execute();
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
-  } catch (const SimulationError& e) {
-    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
-  } catch (const io::IoError& e) {
-    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
-  } catch (const fs::filesystem_error& e) {
-    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
   } catch (const StopRequested& e) {
     std::fprintf(stderr, "%s: %s (signal %d)\n", program.c_str(), e.what(), stop_signal_number());
     return 128 + stop_signal_number();
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "%s: out of memory (the input asks for more than this machine has)\n", program.c_str());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: internal error: %s\n", program.c_str(), e.what());
+    // The project's errors and the file system's are the user's to fix; anything else is a bug.
+    const bool expected = dynamic_cast<const Error*>(&e) != nullptr || dynamic_cast<const fs::filesystem_error*>(&e) != nullptr;
+    std::fprintf(stderr, "%s: %s%s\n", program.c_str(), expected ? "" : "internal error: ", e.what());
   }
   return 1;
 }

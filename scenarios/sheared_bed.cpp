@@ -1,3 +1,4 @@
+#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/sheared_bed.hpp"
 
 #include <algorithm>
@@ -12,7 +13,6 @@ double mean_cube(double a, double b) { return (b * b * b * b - a * a * a * a) / 
 }  // namespace
 
 ShearedBed settle_sheared_bed(const ShearedBedSpec& spec) {
-  const double pi = 3.14159265358979323846;
   const bool explicit_range = spec.diameter_min > 0 && spec.diameter_max > 0;
   const double dmin = explicit_range ? spec.diameter_min : spec.mean_diameter * (1 - spec.diameter_spread);
   const double dmax = explicit_range ? spec.diameter_max : spec.mean_diameter * (1 + spec.diameter_spread);

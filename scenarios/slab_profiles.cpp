@@ -1,3 +1,4 @@
+#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/slab_profiles.hpp"
 
 #include <algorithm>
@@ -6,7 +7,6 @@
 namespace dilatant {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 }
 
 std::vector<std::string> slab_columns(std::size_t slabs, int velocity_axis) {

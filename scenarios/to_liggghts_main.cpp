@@ -8,7 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "dilatant/engine/error.hpp"
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/error.hpp"
 #include "dilatant/io/frame_reader.hpp"
 #include "dilatant/scenarios/lammps_data.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
@@ -28,13 +29,13 @@ bool is_hdf5(const std::string& path) {
 DumpFrame frame_of_h5(const std::string& path, std::optional<long long> step) {
   const io::FrameReader reader(path);
   const auto& steps = reader.steps();
-  if (steps.empty()) throw SimulationError(path + ": holds no complete frame");
+  if (steps.empty()) throw InputError(path + ": holds no complete frame");
   const std::int64_t chosen = step ? static_cast<std::int64_t>(*step) : steps.back();
   bool found = false;
   for (std::int64_t s : steps) found = found || s == chosen;
   if (!found)
-    throw SimulationError(path + ": no frame at step " + std::to_string(chosen) + " (steps " +
-                          std::to_string(steps.front()) + " to " + std::to_string(steps.back()) + ", " +
+    throw InputError(path + ": no frame at step " + std::to_string(chosen) + " (steps " +
+                     std::to_string(steps.front()) + " to " + std::to_string(steps.back()) + ", " +
                           std::to_string(steps.size()) + " frames)");
   io::FrameParts parts;
   parts.contacts = parts.wall_contacts = false;
@@ -77,18 +78,18 @@ int main(int argc, char** argv) {
   try {
     DumpFrame frame;
     if (is_hdf5(input)) {
-      if (density) throw SimulationError("--density: a frame file stores every mass; give it for dumps only");
+      if (density) throw InputError("--density: a frame file stores every mass; give it for dumps only");
       frame = frame_of_h5(input, step);
     } else {
-      if (step) throw SimulationError("--step: a dump is read at its first frame; give --step for frames.h5 only");
+      if (step) throw InputError("--step: a dump is read at its first frame; give --step for frames.h5 only");
       frame = read_dump(input);
       for (DumpParticle& p : frame.particles) {
         if (p.mass > 0) continue;
         if (!density)
-          throw SimulationError(input + ": atom id " + std::to_string(p.particle.id) +
-                                " has no mass (no 'mass' column): give --density");
+          throw InputError(input + ": atom id " + std::to_string(p.particle.id) +
+                           " has no mass (no 'mass' column): give --density");
         const double r = p.particle.radius;
-        p.mass = 4.0 * 3.14159265358979323846 / 3.0 * r * r * r * *density;  // as LAMMPS from a density
+        p.mass = 4.0 * pi / 3.0 * r * r * r * *density;  // as LAMMPS from a density
       }
     }
     number_ids_from_one(frame);

@@ -1,6 +1,6 @@
 #pragma once
 // Bootstrap over points: replicate r resamples the n points with replacement using
-// CounterRng(seed) draws (stream r), so results are reproducible and thread-independent.
+// CounterStreams(seed) draws (stream r), so results are reproducible and thread-independent.
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -8,7 +8,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "dilatant/analysis/counter_rng.hpp"
+#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/analysis/fits.hpp"
 
 namespace dilatant::analysis::detail {
@@ -17,7 +17,7 @@ namespace dilatant::analysis::detail {
 inline void bootstrap_errors(std::size_t n, const BootstrapOptions& options,
                              const std::function<std::vector<double>(const std::vector<std::size_t>&)>& fit,
                              std::vector<Estimate*> estimates) {
-  const CounterRng rng(options.seed);
+  const CounterStreams rng(options.seed);
   std::vector<std::vector<double>> replicates(options.replicates);
   tbb::parallel_for(std::size_t{0}, options.replicates, [&](std::size_t r) {
     std::vector<std::size_t> sample(n);

@@ -1,3 +1,4 @@
+#include "dilatant/common/constants.hpp"
 #include "dilatant/analysis/cg_frame.hpp"
 
 #include <algorithm>
@@ -70,7 +71,7 @@ CgFrame make_cg_frame(const io::Frame& f, const io::Domain& domain) {
     p.velocity.push_back(vec(f.velocity[i]));
     p.mass.push_back(f.mass[i]);
     const double r = f.radius[i];
-    p.volume.push_back(4.0 / 3.0 * M_PI * r * r * r);
+    p.volume.push_back(4.0 / 3.0 * pi * r * r * r);
     p.diameter.push_back(2.0 * r);
     if (f.group[i] == io::group_free) cg.max_radius = std::max(cg.max_radius, r);
   }

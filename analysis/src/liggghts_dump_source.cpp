@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/text_number.hpp"
 #include "dilatant/analysis/frame_source.hpp"
 #include "dilatant/analysis/periodic_box.hpp"
 
@@ -18,19 +20,7 @@ namespace dilatant::analysis {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what) {
-  throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
-}
-
-double number(const std::string& text, const std::string& path, std::size_t line) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
-  fail(path, line, "'" + text + "' is not a number");
-}
+using text::fail;
 
 std::vector<std::string> words(const std::string& text) {
   std::istringstream s(text);
@@ -61,7 +51,7 @@ class DumpFile {
       if (text.rfind("ITEM: TIMESTEP", 0) != 0) continue;
       if (!std::getline(in, text)) fail(path_, line, "file ends before the timestep");
       ++line;
-      const auto step = static_cast<std::int64_t>(number(text, path_, line));
+      const auto step = static_cast<std::int64_t>(text::number(path_, line, text));
       if (!steps_.empty() && step <= steps_.back()) fail(path_, line, "timestep " + text + " does not increase");
       steps_.push_back(step);
       where_[step] = {at, line - 1};
@@ -92,7 +82,7 @@ class DumpFile {
       next(std::string("'ITEM: ") + rows_item + "'");
       if (text.rfind(std::string("ITEM: ") + count_item, 0) == 0) {
         next("the count");
-        count = static_cast<std::size_t>(number(words(text).at(0), path_, line));
+        count = static_cast<std::size_t>(text::number(path_, line, words(text).at(0)));
         have_count = true;
       } else if (text.rfind("ITEM: BOX BOUNDS", 0) == 0) {
         const std::vector<std::string> flags = words(text.substr(16));
@@ -102,8 +92,8 @@ class DumpFile {
           const std::vector<std::string> b = words(text);
           if (b.size() < 2) fail(path_, line, "expected two box bounds");
           if (b.size() > 2) fail(path_, line, "triclinic boxes (xy xz yz) are not supported");
-          s.box.lo[a] = number(b[0], path_, line);
-          s.box.hi[a] = number(b[1], path_, line);
+          s.box.lo[a] = text::number(path_, line, b[0]);
+          s.box.hi[a] = text::number(path_, line, b[1]);
         }
       } else if (text.rfind(std::string("ITEM: ") + rows_item, 0) == 0) {
         if (!have_count) fail(path_, line, std::string("no 'ITEM: ") + count_item + "' before this");
@@ -151,7 +141,7 @@ class LiggghtsDumpSource : public FrameSource {
       if (first.group[i] != io::group_free) continue;
       const double r = first.radius[i];
       mass += first.mass[i];
-      volume += 4.0 / 3.0 * M_PI * r * r * r;
+      volume += 4.0 / 3.0 * pi * r * r * r;
       diameters += 2 * r;
       free += 1;
     }
@@ -192,7 +182,7 @@ class LiggghtsDumpSource : public FrameSource {
     std::vector<std::int64_t> ids(s.rows.size());
     for (std::size_t n = 0; n < s.rows.size(); ++n) {
       order[n] = n;
-      ids[n] = static_cast<std::int64_t>(number(s.rows[n][col["id"]], path, s.first_row_line + n));
+      ids[n] = static_cast<std::int64_t>(text::number(path, s.first_row_line + n, s.rows[n][col["id"]]));
     }
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
     io::Frame f;
@@ -201,7 +191,7 @@ class LiggghtsDumpSource : public FrameSource {
     for (std::size_t n : order) {
       const std::size_t line = s.first_row_line + n;
       const auto& row = s.rows[n];
-      auto get = [&](const char* key) { return number(row[col.at(key)], path, line); };
+      auto get = [&](const char* key) { return text::number(path, line, row[col.at(key)]); };
       if (!f.id.empty() && f.id.back() == ids[n]) fail(path, line, "atom id " + row[col["id"]] + " appears twice");
       f.id.push_back(ids[n]);
       // LIGGGHTS wraps positions only at reneighbouring: wrap them here.
@@ -228,10 +218,10 @@ class LiggghtsDumpSource : public FrameSource {
     for (std::size_t n = 0; n < s.rows.size(); ++n) {
       const std::size_t line = s.first_row_line + n;
       const auto& row = s.rows[n];
-      auto at = [&](long k) { return number(row[static_cast<std::size_t>(k)], path, line); };
+      auto at = [&](long k) { return text::number(path, line, row[static_cast<std::size_t>(k)]); };
       const auto i = static_cast<std::int64_t>(at(c.id)), j = static_cast<std::int64_t>(at(c.id + 1));
-      const auto pi = index.find(i), pj = index.find(j);
-      if (pi == index.end() || pj == index.end())
+      const auto at_i = index.find(i), at_j = index.find(j);
+      if (at_i == index.end() || at_j == index.end())
         fail(path, line, "contact of atom ids " + std::to_string(i) + " and " + std::to_string(j) +
                              ", not both in the particle dump at step " + std::to_string(f.step));
       // A pair is counted once even if a code lists it from both sides.
@@ -240,7 +230,7 @@ class LiggghtsDumpSource : public FrameSource {
       if (c.pos >= 0) {  // x_i - x_j as the code formed it (j may be a periodic image)
         branch = {at(c.pos) - at(c.pos + 3), at(c.pos + 1) - at(c.pos + 4), at(c.pos + 2) - at(c.pos + 5)};
       } else {
-        const io::Vec3 &a = f.position[pi->second], &b = f.position[pj->second];
+        const io::Vec3 &a = f.position[at_i->second], &b = f.position[at_j->second];
         branch = box.minimum_image({a[0] - b[0], a[1] - b[1], a[2] - b[2]});
       }
       f.contact_ids.push_back({i, j});

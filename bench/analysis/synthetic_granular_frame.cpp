@@ -2,12 +2,13 @@
 
 #include <cmath>
 
-#include "dilatant/analysis/counter_rng.hpp"
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/io/frame_writer.hpp"
 
 namespace dilatant::bench {
 
-using analysis::CounterRng;
+using dilatant::CounterStreams;
 
 SyntheticBox shear_cell_box() { return {7400, {0, 0, 0}, {9.6e-3, 9.6e-3, 40e-3}, {1, 1, 0}}; }
 SyntheticBox hopper_box() { return {53125, {-10e-3, 0, -2e-3}, {10e-3, 8e-3, 158e-3}, {0, 1, 1}}; }
@@ -26,7 +27,7 @@ io::Domain synthetic_domain(const SyntheticBox& box) {
 }
 
 io::Frame synthetic_frame(const SyntheticBox& box, std::uint64_t seed, std::int64_t step) {
-  const CounterRng rng(seed);
+  const CounterStreams rng(seed);
   io::Frame f;
   f.step = step;
   f.time = static_cast<double>(step) * 1e-6;
@@ -40,12 +41,12 @@ io::Frame synthetic_frame(const SyntheticBox& box, std::uint64_t seed, std::int6
     f.velocity.push_back({0.1 * rng.normal(i, 2), 0.1 * rng.normal(i, 3), 0.1 * rng.normal(i, 4)});
     f.angular_velocity.push_back({0, 0, 0});
     f.radius.push_back(r);
-    f.mass.push_back(2500.0 * 4.0 / 3.0 * M_PI * r * r * r);
+    f.mass.push_back(2500.0 * 4.0 / 3.0 * pi * r * r * r);
     f.group.push_back(0);
   }
   for (std::uint64_t i = 0; i < n; ++i) {
     for (std::uint64_t c = 0; c < 3; ++c) {
-      const double u = 2 * rng.uniform(i, 10 + 3 * c) - 1, phi = 2 * M_PI * rng.uniform(i, 11 + 3 * c);
+      const double u = 2 * rng.uniform(i, 10 + 3 * c) - 1, phi = 2 * pi * rng.uniform(i, 11 + 3 * c);
       const double s = std::sqrt(1 - u * u), length = 0.8e-3;
       f.contact_ids.push_back({static_cast<std::int64_t>(i), static_cast<std::int64_t>(rng.below(n, i, 20 + c))});
       f.contact_branch.push_back({length * s * std::cos(phi), length * s * std::sin(phi), length * u});

@@ -4,7 +4,7 @@
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
-#include "dilatant/analysis/counter_rng.hpp"
+#include "dilatant/common/counter_rng.hpp"
 #include "synthetic_frames.hpp"
 
 namespace dilatant::analysis::test {
@@ -13,7 +13,7 @@ namespace {
 TEST(Determinism, ThreadCountDoesNotChangeResults) {
   const double length = 9.6e-3;
   const io::Domain domain = box_domain(length, length, length, {1, 1, 0});
-  const CounterRng rng(3);
+  const CounterStreams rng(3);
   io::Frame f;
   for (std::uint64_t i = 0; i < 4000; ++i) {
     add_particle(f, {length * rng.uniform(i, 0), length * rng.uniform(i, 1), length * rng.uniform(i, 2)},

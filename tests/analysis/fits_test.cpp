@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "dilatant/analysis/counter_rng.hpp"
+#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/analysis/fits.hpp"
 
 namespace dilatant::analysis {
@@ -14,7 +14,7 @@ namespace {
 constexpr double phi_c = 0.592, A = 0.127, mu_s = 0.374, I_0 = 0.767, mu_2 = 1.075;
 
 TEST(Fits, LinearPhiRecoversConstants) {
-  const CounterRng rng(42);
+  const CounterStreams rng(42);
   std::vector<double> I, phi;
   for (std::uint64_t k = 0; k < 120; ++k) {
     const double i = 0.01 + 0.5 * static_cast<double>(k) / 119.0;
@@ -37,7 +37,7 @@ TEST(Fits, LinearPhiRecoversConstants) {
 }
 
 TEST(Fits, MuOfIRecoversConstants) {
-  const CounterRng rng(43);
+  const CounterStreams rng(43);
   std::vector<double> I, mu;
   for (std::uint64_t k = 0; k < 150; ++k) {
     const double i = std::pow(10.0, -2.5 + 3.0 * static_cast<double>(k) / 149.0);  // 3e-3 .. 3
@@ -84,7 +84,7 @@ TEST(Fits, BadPointsAreLeftOutAndTooFewPointsFail) {
 
 TEST(FitStatus, WellSampledFitsAreOk) {
   std::vector<double> I, mu, phi;
-  const CounterRng rng(11);
+  const CounterStreams rng(11);
   for (std::uint64_t k = 0; k < 60; ++k) {
     const double i = std::pow(10.0, -2.5 + 3.0 * static_cast<double>(k) / 59.0);
     I.push_back(i);
@@ -104,7 +104,7 @@ TEST(FitStatus, WellSampledFitsAreOk) {
 // 0.01 in mu; the fit converges (mu_2 = -266 +- 10^3 once), but pins nothing.
 TEST(FitStatus, NarrowRangeOfIIsPoorlyConstrained) {
   std::vector<double> I, mu, phi;
-  const CounterRng rng(12);
+  const CounterStreams rng(12);
   for (std::uint64_t k = 0; k < 30; ++k) {
     const double i = 0.01 + 0.01 * static_cast<double>(k) / 29.0;
     I.push_back(i);
@@ -154,7 +154,7 @@ TEST(FitStatus, TooFewPointsFail) {
 
 TEST(Fits, BootstrapIsReproducible) {
   std::vector<double> I, phi;
-  const CounterRng rng(5);
+  const CounterStreams rng(5);
   for (std::uint64_t k = 0; k < 40; ++k) {
     I.push_back(0.02 * static_cast<double>(k + 1));
     phi.push_back(0.6 - 0.1 * I.back() + 0.003 * rng.normal(2, k));
@@ -164,9 +164,9 @@ TEST(Fits, BootstrapIsReproducible) {
   EXPECT_EQ(a.A.ci_low, b.A.ci_low);
 }
 
-TEST(CounterRng, UniformAndNormalMoments) {
+TEST(CounterStreams, UniformAndNormalMoments) {
   // 1e5 draws: standard errors of the mean are 1e-3 (uniform) and 3e-3 (normal).
-  const CounterRng rng(1);
+  const CounterStreams rng(1);
   double su = 0.0, sn = 0.0, sn2 = 0.0;
   const int n = 100000;
   for (std::uint64_t k = 0; k < n; ++k) {
@@ -178,7 +178,7 @@ TEST(CounterRng, UniformAndNormalMoments) {
   EXPECT_NEAR(su / n, 0.5, 4e-3);
   EXPECT_NEAR(sn / n, 0.0, 1.3e-2);
   EXPECT_NEAR(sn2 / n, 1.0, 2e-2);
-  EXPECT_EQ(rng.bits(3, 4), CounterRng(1).bits(3, 4));
+  EXPECT_EQ(rng.bits(3, 4), CounterStreams(1).bits(3, 4));
   EXPECT_NE(rng.bits(3, 4), rng.bits(4, 3));
 }
 

@@ -11,6 +11,8 @@
 
 #include "synthetic_frames.hpp"
 
+#include "dilatant/common/constants.hpp"
+
 namespace dilatant::analysis::test {
 
 struct LatticeCell {
@@ -21,7 +23,7 @@ struct LatticeCell {
   double shear_stress = 40.0;
   int nxy = 12;
   int nz = 40;
-  double spacing() const { return diameter * std::cbrt(M_PI / 6.0 / phi); }
+  double spacing() const { return diameter * std::cbrt(pi / 6.0 / phi); }
 };
 
 inline io::Domain lattice_domain(const LatticeCell& cell) {

@@ -3,7 +3,8 @@
 
 #include <cmath>
 
-#include "dilatant/analysis/counter_rng.hpp"
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/analysis/lucy_kernel.hpp"
 
 namespace dilatant::analysis {
@@ -22,7 +23,7 @@ TEST(LucyKernel, RadialIntegralIsOne) {
   double integral = 0.0;
   for (int k = 0; k < 5; ++k) {
     const double r = 0.5 * c * (nodes[k] + 1.0);
-    integral += 0.5 * c * weights[k] * 4.0 * M_PI * r * r * w.weight(r * r);
+    integral += 0.5 * c * weights[k] * 4.0 * pi * r * r * w.weight(r * r);
   }
   EXPECT_NEAR(integral, 1.0, 1e-13);
 }
@@ -50,7 +51,7 @@ TEST(LucyKernel, GradientMatchesFiniteDifference) {
   // Central differences with step 1e-7 c: truncation ~1e-14 relative, round-off ~1e-9
   // relative to |grad W| ~ W(0)/c.
   const LucyKernel w(c);
-  const CounterRng rng(7);
+  const CounterStreams rng(7);
   for (std::uint64_t k = 0; k < 50; ++k) {
     const Eigen::Vector3d u(c * (2 * rng.uniform(0, 3 * k) - 1), c * (2 * rng.uniform(0, 3 * k + 1) - 1),
                             c * (2 * rng.uniform(0, 3 * k + 2) - 1));
@@ -81,7 +82,7 @@ double simpson_line_integral(const LucyKernel& w, const Eigen::Vector3d& u0, con
 
 TEST(LucyKernel, LineIntegralMatchesQuadrature) {
   const LucyKernel w(c);
-  const CounterRng rng(11);
+  const CounterStreams rng(11);
   for (std::uint64_t k = 0; k < 400; ++k) {
     // Starts anywhere within 1.5 c, branches up to 1.2 mm: inside, crossing the cutoff,
     // or outside the support.

@@ -4,7 +4,7 @@
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
-#include "dilatant/analysis/counter_rng.hpp"
+#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/analysis/derived_fields.hpp"
 #include "synthetic_frames.hpp"
 
@@ -54,7 +54,7 @@ TEST(StrainRate, MassBalanceOfMovingParticles) {
   // in the rho difference ~eps rho/dt ~ 1e-6 of rho/c.
   const double c = 2.4e-3, length = 12e-3, dt = 1e-7;
   const io::Domain domain = box_domain(length, length, length, {1, 1, 1});
-  const CounterRng rng(5);
+  const CounterStreams rng(5);
   io::Frame frames[3];
   for (std::uint64_t i = 0; i < 3000; ++i) {
     const Eigen::Vector3d x(length * rng.uniform(i, 0), length * rng.uniform(i, 1), length * rng.uniform(i, 2));

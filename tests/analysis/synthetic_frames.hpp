@@ -7,7 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "dilatant/analysis/counter_rng.hpp"
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_reader.hpp"
 #include "dilatant/io/frame_writer.hpp"
@@ -48,7 +49,7 @@ inline void add_particle(io::Frame& f, const io::Vec3& x, const io::Vec3& v, dou
   f.velocity.push_back(v);
   f.angular_velocity.push_back({0.0, 0.0, 0.0});
   f.radius.push_back(radius);
-  f.mass.push_back(density * 4.0 / 3.0 * M_PI * radius * radius * radius);
+  f.mass.push_back(density * 4.0 / 3.0 * pi * radius * radius * radius);
   f.group.push_back(io::group_free);
 }
 

@@ -5,7 +5,7 @@
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
-#include "dilatant/analysis/counter_rng.hpp"
+#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/analysis/derived_fields.hpp"
 #include "synthetic_frames.hpp"
 
@@ -16,7 +16,7 @@ TEST(VirialPressure, BoxAverageEqualsVirial) {
   const double c = 2.4e-3, length = 7.0e-3, radius = 0.5e-3, stiffness = 2e4;
   const io::Domain domain = box_domain(length, length, length, {1, 1, 1});
   const PeriodicBox box = PeriodicBox::from_domain(domain);
-  const CounterRng rng(99);
+  const CounterStreams rng(99);
   io::Frame f;
   const std::size_t n = 1200;  // phi ~ 1.8 with overlaps: strongly compressed
   for (std::uint64_t i = 0; i < n; ++i) {

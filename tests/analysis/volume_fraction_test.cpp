@@ -2,9 +2,10 @@
 // integrates W to 1, so E[phi] = N V_p / V_box exactly; its scatter is known too.
 #include <gtest/gtest.h>
 
+#include "dilatant/common/constants.hpp"
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
-#include "dilatant/analysis/counter_rng.hpp"
+#include "dilatant/common/counter_rng.hpp"
 #include "synthetic_frames.hpp"
 
 namespace dilatant::analysis::test {
@@ -14,7 +15,7 @@ TEST(VolumeFraction, UniformRandomPackGivesItsVolumeFraction) {
   const double c = 2.4e-3, radius = 0.4e-3, length = 24e-3;
   const std::size_t n = 15000;
   const io::Domain domain = box_domain(length, length, length, {1, 1, 1});
-  const CounterRng rng(2024);
+  const CounterStreams rng(2024);
   io::Frame frame;
   for (std::uint64_t i = 0; i < n; ++i) {
     add_particle(frame, {length * rng.uniform(i, 0), length * rng.uniform(i, 1), length * rng.uniform(i, 2)},
@@ -33,7 +34,7 @@ TEST(VolumeFraction, UniformRandomPackGivesItsVolumeFraction) {
   double mean = 0.0;
   for (const PointFields& f : grainer.at(probes)) mean += f.phi / static_cast<double>(probes.size());
 
-  const double particle_volume = 4.0 / 3.0 * M_PI * radius * radius * radius;
+  const double particle_volume = 4.0 / 3.0 * pi * radius * radius * radius;
   const double box_volume = length * length * length;
   const double expected = static_cast<double>(n) * particle_volume / box_volume;
   // Var(phi) at one probe = n V_p^2 int W^2 / V_box (Poisson limit); int W^2 by 6-point
@@ -45,7 +46,7 @@ TEST(VolumeFraction, UniformRandomPackGivesItsVolumeFraction) {
   for (int k = 0; k < 6; ++k) {
     const double r = 0.5 * c * (x[k] + 1.0);
     const double wk = w.weight(r * r);
-    w2 += 0.5 * c * g[k] * 4.0 * M_PI * r * r * wk * wk;
+    w2 += 0.5 * c * g[k] * 4.0 * pi * r * r * wk * wk;
   }
   const double sigma_one = std::sqrt(static_cast<double>(n) * particle_volume * particle_volume * w2 / box_volume);
   const double sigma_mean = sigma_one / std::sqrt(static_cast<double>(probes.size()));

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdint>
 
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/engine/simulation.hpp"
 
 namespace dtest {
 
-inline constexpr double pi = 3.14159265358979323846;
+using dilatant::pi;
 
 /// Table 1: e = 0.1, mu = 0.4, rho = 2500, Y = 1e9, nu = 0.5.
 inline dilatant::Material table1() {
@@ -37,21 +39,13 @@ inline dilatant::SimulationSettings table1_settings(double dt = 1e-6) {
 
 inline double sphere_mass(double r, double rho = 2500.0) { return rho * 4.0 / 3.0 * pi * r * r * r; }
 
-/// SplitMix64 finaliser over (seed, a, b): a counter-based generator, the same on
-/// every standard library.
-inline uint64_t hash64(uint64_t seed, uint64_t a, uint64_t b = 0) {
-  uint64_t z = seed * 0x9E3779B97F4A7C15ull ^ (a + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^
-               (b + 0x8CB92BA72F3D8DD7ull) * 0x94D049BB133111EBull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+/// Counter-based draws over (seed, a, b): stream a of the seed, counter b
+/// (common/dilatant/common/counter_rng.hpp), the same on every standard library.
+inline uint64_t hash64(uint64_t seed, uint64_t a, uint64_t b = 0) { return dilatant::CounterRng(seed, a).bits(b); }
 /// Uniform in [0, 1) from the top 53 bits.
-inline double uniform(uint64_t seed, uint64_t a, uint64_t b = 0) {
-  return static_cast<double>(hash64(seed, a, b) >> 11) * (1.0 / 9007199254740992.0);
-}
+inline double uniform(uint64_t seed, uint64_t a, uint64_t b = 0) { return dilatant::CounterRng(seed, a).uniform(b); }
 inline double uniform(uint64_t seed, uint64_t a, uint64_t b, double lo, double hi) {
-  return lo + (hi - lo) * uniform(seed, a, b);
+  return dilatant::CounterRng(seed, a).uniform(b, lo, hi);
 }
 
 /// A contact force split along the unit normal `en` (from j, or the wall, to i).

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <string>
 
+#include "dilatant/common/constants.hpp"
 #include "dilatant/engine/triangle_mesh.hpp"
 #include "physics_support.hpp"
 
@@ -54,7 +55,6 @@ std::vector<dilatant::Wall> mesh_support(Support support) {
     const Vec3d q0{c - 2e-3, c + 2e-3, c - 1e-3}, q1{c + 2e-3, c + 2e-3, c - 1e-3};
     t = {Tri{r0, l0, l1}, Tri{r0, l1, r1}, Tri{r0, r1, q1}, Tri{r0, q1, q0}};
   } else {
-    const double pi = 3.14159265358979323846;
     for (int k = 0; k < 6; ++k) {
       const Vec3d p{c + 2e-3 * std::cos(pi * k / 3), c + 2e-3 * std::sin(pi * k / 3), c};
       const Vec3d q{c + 2e-3 * std::cos(pi * (k + 1) / 3), c + 2e-3 * std::sin(pi * (k + 1) / 3), c};

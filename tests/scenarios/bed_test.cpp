@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dilatant/common/constants.hpp"
 #include "dilatant/engine/error.hpp"
 #include "dilatant/io/frame_reader.hpp"
 #include "dilatant/scenarios/bed_file.hpp"
@@ -75,13 +76,13 @@ TEST(BedFile, DamagedFilesAreRefusedNamingTheFile) {
   try {
     read_bed(dir / "bed.bin");
     FAIL() << "a cut bed file was read";
-  } catch (const SimulationError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(dir / "bed.bin"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("cut short"), std::string::npos) << e.what();
   }
   std::ofstream(dir / "other.bin") << "something else\n";
-  EXPECT_THROW(read_bed(dir / "other.bin"), SimulationError);
-  EXPECT_THROW(read_bed(dir / "missing.bin"), SimulationError);
+  EXPECT_THROW(read_bed(dir / "other.bin"), InputError);
+  EXPECT_THROW(read_bed(dir / "missing.bin"), InputError);
 }
 
 TEST(BedFile, MismatchNamesTheKeysThatDiffer) {
@@ -184,10 +185,10 @@ TEST(ShearedBed, CompactedAndSettledPackingIsDenseAndAtRest) {
   }
   double solid = 0;
   for (const ParticleInit& p : bed.particles) {
-    const double mass = spec.material.density * 4.0 / 3.0 * 3.14159265358979 * p.radius * p.radius * p.radius;
+    const double mass = spec.material.density * 4.0 / 3.0 * pi * p.radius * p.radius * p.radius;
     ke += 0.5 * mass * dot(p.velocity, p.velocity), m += mass;
     if (p.position.z > 0.25 * top && p.position.z < 0.75 * top)
-      solid += 4.0 / 3.0 * 3.14159265358979 * p.radius * p.radius * p.radius;
+      solid += 4.0 / 3.0 * pi * p.radius * p.radius * p.radius;
   }
   const double phi = solid / (spec.length_x * spec.length_y * 0.5 * top);
   EXPECT_GT(phi, 0.55);

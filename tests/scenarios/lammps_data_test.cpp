@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dilatant/common/constants.hpp"
 #include "dilatant/engine/error.hpp"
 #include "dilatant/scenarios/lammps_data.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
@@ -51,7 +52,6 @@ TEST(LammpsData, ReadsEveryValueExactly) {
   EXPECT_EQ(f.domain.lo.y, -0.001);
   EXPECT_EQ(f.domain.hi.z, 0.012);
   ASSERT_EQ(f.particles.size(), std::size(atoms));
-  const double pi = 3.14159265358979323846;
   for (std::size_t k = 0; k < std::size(atoms); ++k) {
     const Atom& a = atoms[k];
     const DumpParticle& d = f.particles[k];
@@ -115,7 +115,7 @@ std::string error_of(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
   try {
     read_data_file(path);
-  } catch (const SimulationError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "(no error)";
@@ -150,7 +150,7 @@ TEST(LammpsData, ErrorsNameTheFileAndLine) {
   try {
     read_data_file(dir / "missing.data");
     ADD_FAILURE();
-  } catch (const SimulationError& e) {
+  } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), dir / "missing.data" + ": cannot open data file");
   }
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 
+#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/lammps_data.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 #include "scenario_test_support.hpp"
@@ -99,7 +100,6 @@ TEST(LiggghtsRoundTrip, TypesAndDensitiesSurviveLiggghts) {
   f.domain.lo = {0, 0, 0};
   f.domain.hi = {0.004, 0.004, 0.004};
   f.domain.periodic = {true, true, false};
-  constexpr double pi = 3.14159265358979323846;
   for (int k = 0; k < 8; ++k) {
     DumpParticle p;
     p.particle.id = 10 + 7 * k;
@@ -120,7 +120,7 @@ TEST(LiggghtsRoundTrip, TypesAndDensitiesSurviveLiggghts) {
   EXPECT_EQ(density_for_mass(0.0004, 4.0 * pi / 3.0 * 0.0004 * 0.0004 * 0.0004 * 2500.0), 2500.0);
   DumpFrame zero = f;
   zero.particles[0].particle.id = 0;
-  EXPECT_THROW(write_data_file(dir / "zero.data", zero, "t"), SimulationError);
+  EXPECT_THROW(write_data_file(dir / "zero.data", zero, "t"), InputError);
   number_ids_from_one(zero);
   EXPECT_EQ(zero.particles[0].particle.id, 1);
   EXPECT_EQ(zero.particles[1].particle.id, 18);  // all shifted by one, gaps kept
@@ -137,7 +137,7 @@ TEST(LiggghtsRoundTrip, ConverterErrorsSayWhatToDo) {
   EXPECT_NE(r.err.find("has no mass (no 'mass' column): give --density"), std::string::npos) << r.err;
   const Result ok = run(dir, "dilatant-to-liggghts", (dir / "nomass.dump") + " " + (dir / "o.data") + " --density 2500");
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
-  EXPECT_EQ(read_data_file(dir / "o.data").particles.at(0).mass, 4.0 * 3.14159265358979323846 / 3.0 * 0.1 * 0.1 * 0.1 * 2500);
+  EXPECT_EQ(read_data_file(dir / "o.data").particles.at(0).mass, 4.0 * pi / 3.0 * 0.1 * 0.1 * 0.1 * 2500);
   const Result step = run(dir, "dilatant-to-liggghts", (dir / "nomass.dump") + " " + (dir / "o.data") + " --step 3");
   EXPECT_EQ(step.exit_code, 1);
   EXPECT_NE(step.err.find("--step"), std::string::npos) << step.err;

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
+#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/slab_profiles.hpp"
 
 namespace dilatant {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 
 TEST(SlabProfiles, SphereSlabVolumesAddUpToTheSphere) {
   const double r = 0.4e-3, sphere = 4.0 / 3.0 * pi * r * r * r;

@@ -3,8 +3,8 @@
 #include <array>
 #include <cmath>
 
-#include "dilatant/engine/particle_store.hpp"
-#include "dilatant/kernels/pair_kernel.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/kernels/pair_kernel.hpp"  // MinimumImage
 
 namespace dilatant {
 

@@ -5,13 +5,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "dilatant/common/vec3.hpp"
 #include "dilatant/engine/aligned_vector.hpp"
 #include "dilatant/engine/binary_stream.hpp"
-#include "dilatant/kernels/vec3.hpp"
 
 namespace dilatant {
-
-using Vec3d = Vec3<double>;
 
 /// Free particles are integrated; kinematic ones (wall particles) move at the
 /// velocity the scenario prescribes (zero: frozen) and count as infinitely heavy.

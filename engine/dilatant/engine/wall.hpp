@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/common/vec3.hpp"
 
 namespace dilatant {
 

@@ -35,9 +35,9 @@ struct BedFile {
   Bed bed;
 };
 
-/// Writes atomically (path.tmp.PID, then rename). Throws SimulationError.
+/// Writes atomically (path.tmp.PID, then rename). Throws IoError.
 void write_bed(const std::string& path, const std::string& scenario, const std::string& keys_text, const Bed& bed);
-/// Throws SimulationError naming the file and what is wrong with it.
+/// Throws InputError naming the file and what is wrong with it.
 BedFile read_bed(const std::string& path);
 
 /// Empty when the bed was prepared with the same keys for the same scenario;

@@ -7,18 +7,20 @@
 #include <array>
 #include <cstdint>
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
 
-#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/common/error.hpp"
+#include "dilatant/common/vec3.hpp"
 
 namespace dilatant {
 
-class ConfigError : public std::runtime_error {
+/// A rejected key or value: the file (or "--set"), the key and the value are in
+/// where() as well as in the message.
+class ConfigError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 /// A length for error messages: "9.6 mm" (four significant digits).

@@ -24,7 +24,7 @@ namespace dilatant {
 
 /// Reads a data file into a DumpFrame (step 0; domain bounds from the header,
 /// periodicity left to the caller; velocities 0 without a Velocities section).
-/// Throws SimulationError naming the file and line on anything it cannot understand.
+/// Throws InputError naming the file and line on anything it cannot understand.
 DumpFrame read_data_file(const std::string& path);
 /// The same from a stream; `path` names it in messages.
 DumpFrame read_data_file(std::istream& in, const std::string& path);

@@ -31,13 +31,13 @@ struct DumpFrame {
   std::vector<DumpParticle> particles;
 };
 
-/// Reads the first frame of a dump file. Throws SimulationError naming the file and
+/// Reads the first frame of a dump file. Throws InputError naming the file and
 /// line on anything it cannot understand (required: id, x y z and radius or diameter).
 DumpFrame read_dump(const std::string& path);
 /// The same from a stream; `path` names it in messages.
 DumpFrame read_dump(std::istream& in, const std::string& path);
 
-/// Throws SimulationError when the ids (id -> line) are too sparse for the particle
+/// Throws InputError when the ids (id -> line) are too sparse for the particle
 /// index of Simulation (largest id >= 64 x atoms + 1024), naming the line.
 void check_id_density(const std::string& path, const DumpFrame& frame, const std::map<int64_t, std::size_t>& line_of);
 

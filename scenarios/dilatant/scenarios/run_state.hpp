@@ -35,7 +35,7 @@ class RunState {
   std::vector<Wall> walls() const;
 
   /// Atomic: writes path.tmp and renames it; the last line is a checksum of the
-  /// others. Throws SimulationError.
+  /// others. Throws InputError (IoError when writing fails).
   void save(const std::string& path) const;
   static RunState load(const std::string& path);
   /// The text of a state file; `path` names it in messages.

@@ -4,14 +4,16 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "dilatant/common/constants.hpp"
+
 namespace dilatant::analysis {
 
 class LucyKernel {
  public:
   explicit LucyKernel(double cutoff)
       : c_(cutoff),
-        norm_(105.0 / (16.0 * M_PI * cutoff * cutoff * cutoff)),
-        gradient_norm_(-315.0 / (4.0 * M_PI * std::pow(cutoff, 5))) {}
+        norm_(105.0 / (16.0 * pi * cutoff * cutoff * cutoff)),
+        gradient_norm_(-315.0 / (4.0 * pi * std::pow(cutoff, 5))) {}
 
   double cutoff() const { return c_; }
   double norm() const { return norm_; }  // W(0)

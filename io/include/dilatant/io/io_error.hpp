@@ -1,14 +1,11 @@
 #pragma once
-#include <stdexcept>
-#include <string>
+// Every failure of the frame reader and writer is an IoError (common/dilatant/common/error.hpp):
+// the message names the file and, where one is involved, the HDF5 object
+// (e.g. "run.h5: /frames/0000000100/mass: ...").
+#include "dilatant/common/error.hpp"
 
 namespace dilatant::io {
 
-// Every failure of the frame reader and writer: the message names the file and,
-// where one is involved, the HDF5 object (e.g. "run.h5: /frames/0000000100/mass: ...").
-class IoError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using IoError = dilatant::IoError;
 
 }  // namespace dilatant::io
