@@ -29,6 +29,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # Debian: nlohmann-json3-dev
 
 add_subdirectory(common)
+add_subdirectory(config)
 add_subdirectory(version)
 add_subdirectory(kernels)
 add_subdirectory(engine)

@@ -1,27 +1,28 @@
 # Analysis stage (issue 4): coarse graining of stored frames, profiles, fits, figures.
 add_library(dilatant_analysis STATIC
-  src/lucy_line_integral.cpp
-  src/cell_list.cpp
-  src/cg_frame.cpp
-  src/coarse_grainer.cpp
-  src/derived_fields.cpp
-  src/probe_layout.cpp
-  src/profile_columns.cpp
-  src/profile_accumulator.cpp
-  src/fit_linear_phi.cpp
-  src/fit_mu_of_I.cpp
-  src/fit_status.cpp
-  src/analysis_config.cpp
-  src/analyze_file.cpp
-  src/liggghts_dump_source.cpp
-  src/analyze.cpp
-  src/write_outputs.cpp
-  src/profile_h5.cpp
-  src/reference_fits.cpp)
-target_include_directories(dilatant_analysis PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  lucy_line_integral.cpp
+  cell_list.cpp
+  cg_frame.cpp
+  coarse_grainer.cpp
+  derived_fields.cpp
+  probe_layout.cpp
+  profile_columns.cpp
+  profile_accumulator.cpp
+  fit_linear_phi.cpp
+  fit_mu_of_I.cpp
+  fit_status.cpp
+  analysis_config.cpp
+  analysis_keys.cpp
+  analyze_file.cpp
+  liggghts_dump_source.cpp
+  analyze.cpp
+  write_outputs.cpp
+  profile_h5.cpp
+  reference_fits.cpp)
+target_include_directories(dilatant_analysis PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(dilatant_analysis PUBLIC dilatant_io Eigen3::Eigen TBB::tbb
-                                         PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json dilatant_warnings)
+target_link_libraries(dilatant_analysis PUBLIC dilatant_config dilatant_io Eigen3::Eigen TBB::tbb
+                                         PRIVATE nlohmann_json::nlohmann_json dilatant_warnings)
 if(TARGET hdf5::hdf5)
   target_link_libraries(dilatant_analysis PRIVATE hdf5::hdf5)
 else()
@@ -29,7 +30,7 @@ else()
   target_link_libraries(dilatant_analysis PRIVATE ${HDF5_C_LIBRARIES})
 endif()
 
-add_executable(dilatant-analyze app/dilatant_analyze.cpp)
+add_executable(dilatant-analyze analyze_main.cpp)
 target_link_libraries(dilatant-analyze PRIVATE dilatant_analysis CLI11::CLI11 dilatant_version dilatant_warnings)
 # The plot script is found relative to the executable, in ../share/dilatant/ (the
 # install prefix's, or the build tree's copy made here), unless --plot-script says otherwise.

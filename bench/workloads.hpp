@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "dilatant/scenarios/config.hpp"
+#include "dilatant/config/config.hpp"
 #include "dilatant/scenarios/run_parameters.hpp"
 #include "dilatant/scenarios/run_state.hpp"
 #include "dilatant/scenarios/scenario.hpp"

@@ -3,7 +3,7 @@
 # then link dilatant::engine, dilatant::io, dilatant::analysis, ...). docs/install.md.
 include(CMakePackageConfigHelpers)
 
-set(dilatant_libraries dilatant_common dilatant_kernels dilatant_engine dilatant_scenarios dilatant_scenario_runner
+set(dilatant_libraries dilatant_common dilatant_config dilatant_kernels dilatant_engine dilatant_scenarios dilatant_scenario_runner
     dilatant_io dilatant_analysis dilatant_version dilatant_warnings)
 foreach(lib ${dilatant_libraries})
   string(REPLACE "dilatant_" "" export_name ${lib})
@@ -17,8 +17,8 @@ install(TARGETS ${dilatant_libraries} EXPORT dilatantTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-# Public headers only (io's src/ headers are private).
-foreach(dir common/dilatant kernels/dilatant engine/dilatant scenarios/dilatant io/include/dilatant analysis/include/dilatant
+# Public headers only: each module's dilatant/<module>/ (the headers beside the sources are private).
+foreach(dir common/dilatant config/dilatant kernels/dilatant engine/dilatant scenarios/dilatant io/dilatant analysis/dilatant
             version/dilatant)
   install(DIRECTORY ${dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 endforeach()

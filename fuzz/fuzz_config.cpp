@@ -6,7 +6,7 @@
 #include <string>
 
 #include "dilatant/scenarios/box.hpp"
-#include "dilatant/scenarios/config.hpp"
+#include "dilatant/config/config.hpp"
 #include "dilatant/scenarios/run_parameters.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

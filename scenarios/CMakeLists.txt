@@ -1,3 +1,8 @@
+# scenarios/ holds two libraries, split by what they need (ARCHITECTURE.md):
+#  dilatant_scenarios        building blocks on the engine only: packings, particle-wall
+#                            beds, LAMMPS dump and data files (demo, to-liggghts, bench)
+#  dilatant_scenario_runner  the Scenario interface, the runner and the study's
+#                            geometries, on config/ and io/ too (the *_main.cpp programs)
 add_library(dilatant_scenarios STATIC
   lammps_data.cpp
   lammps_dump.cpp
@@ -11,9 +16,8 @@ target_link_libraries(dilatant_scenarios PUBLIC dilatant_engine PRIVATE dilatant
 add_executable(dilatant-demo demo_main.cpp)
 target_link_libraries(dilatant-demo PRIVATE dilatant_scenarios CLI11::CLI11 dilatant_version dilatant_warnings)
 
-# The scenario layer: config, runner, the study's geometries (docs/scenarios.md).
+# The scenario layer: runner, run state and outputs, the study's geometries (docs/scenarios.md).
 add_library(dilatant_scenario_runner STATIC
-  config.cpp
   run_parameters.cpp
   run_state.cpp
   frame_capture.cpp
@@ -22,12 +26,14 @@ add_library(dilatant_scenario_runner STATIC
   progress.cpp
   bed_file.cpp
   runner.cpp
+  cell_parameters.cpp
+  floating_wall.cpp
   particle_wall_cell.cpp
   hopper.cpp
   box.cpp)
 target_link_libraries(dilatant_scenario_runner
-  PUBLIC dilatant_scenarios dilatant_io
-  PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11 dilatant_version dilatant_warnings)
+  PUBLIC dilatant_scenarios dilatant_config dilatant_io
+  PRIVATE CLI11::CLI11 dilatant_version dilatant_warnings)
 
 foreach(scenario shear_cell shear_cell_gravity chute hopper box)
   string(REPLACE "_" "-" exe "dilatant-${scenario}")

@@ -12,25 +12,25 @@ function(dilatant_timeout var seconds)
 endfunction()
 dilatant_timeout(discovery_timeout 60)
 add_executable(engine_tests
-  engine/test_smoke.cpp
-  engine/test_head_on.cpp
-  engine/test_oblique.cpp
-  engine/test_resting.cpp
-  engine/test_errors.cpp
-  engine/test_simd_scalar.cpp
-  engine/test_conservation.cpp
-  engine/test_determinism.cpp
-  engine/test_moving_wall.cpp
-  engine/test_neighbor_list.cpp
-  engine/test_carry_histories.cpp
-  engine/test_wall_list.cpp
-  engine/test_kinematic_control.cpp
-  engine/test_checkpoint_validation.cpp)
+  engine/smoke_test.cpp
+  engine/head_on_test.cpp
+  engine/oblique_test.cpp
+  engine/resting_test.cpp
+  engine/errors_test.cpp
+  engine/simd_scalar_test.cpp
+  engine/conservation_test.cpp
+  engine/determinism_test.cpp
+  engine/moving_wall_test.cpp
+  engine/neighbor_list_test.cpp
+  engine/carry_histories_test.cpp
+  engine/wall_list_test.cpp
+  engine/kinematic_control_test.cpp
+  engine/checkpoint_validation_test.cpp)
 target_link_libraries(engine_tests PRIVATE dilatant_engine GTest::gtest_main dilatant_warnings)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT ${discovery_timeout})
 
 # Golden runs of LIGGGHTS 3.8 (committed data, so LIGGGHTS need not be installed).
-add_executable(liggghts_agreement_tests liggghts/test_liggghts_agreement.cpp)
+add_executable(liggghts_agreement_tests liggghts/liggghts_agreement_test.cpp)
 target_link_libraries(liggghts_agreement_tests PRIVATE dilatant_scenarios GTest::gtest_main dilatant_warnings)
 target_compile_definitions(liggghts_agreement_tests PRIVATE DILATANT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(liggghts_agreement_tests DISCOVERY_TIMEOUT ${discovery_timeout})

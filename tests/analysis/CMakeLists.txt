@@ -10,7 +10,8 @@ add_executable(dilatant_analysis_tests
   pipeline_test.cpp
   reference_fits_test.cpp
   liggghts_input_test.cpp
-  probe_layout_test.cpp)
+  probe_layout_test.cpp
+  analysis_keys_test.cpp)
 target_link_libraries(dilatant_analysis_tests PRIVATE dilatant_analysis nlohmann_json::nlohmann_json GTest::gtest_main
                                                dilatant_warnings)
 target_include_directories(dilatant_analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

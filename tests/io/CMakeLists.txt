@@ -9,5 +9,5 @@ else()
   target_link_libraries(dilatant_io_tests PRIVATE ${HDF5_C_LIBRARIES})
 endif()
 # viewer_datasets_test reads io's private header viewer_datasets.hpp.
-target_include_directories(dilatant_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/io/src)
+target_include_directories(dilatant_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/io)  # the private headers
 gtest_discover_tests(dilatant_io_tests DISCOVERY_TIMEOUT ${discovery_timeout})

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "dilatant/scenarios/box.hpp"
-#include "dilatant/scenarios/config.hpp"
+#include "dilatant/config/config.hpp"
 #include "dilatant/scenarios/hopper.hpp"
 #include "dilatant/scenarios/particle_wall_cell.hpp"
 #include "dilatant/scenarios/run_parameters.hpp"

@@ -164,10 +164,18 @@ TEST(MalformedInput, AnalyserCountsAreBounded) {
   ScratchDir dir;
   ASSERT_EQ(run(dir, "dilatant-box", "--out " + (dir / "out") + " --quiet --set particles.count=20 --steps 10").exit_code, 0);
   const std::string analyze = std::string(DILATANT_ANALYZE) + " " + (dir / "out/frames.h5") + " --out " + (dir / "a");
+  // The analysis reads its flags, --set and TOML through the scenarios' Config: the
+  // messages name the source, the key, the value and what is allowed.
   expect_refused(run_command(dir, analyze + " --positions 100000000"),
-                 {"--positions ([layered] positions) = 100000000: allowed 1 to 100000"});
+                 {"--positions: key 'layered.positions' = 100000000: probe positions along z must be an integer from 1 "
+                  "to 100000"});
   expect_refused(run_command(dir, analyze + " --bootstrap 4000000000"),
-                 {"--bootstrap ([fit] bootstrap) = 4000000000: allowed 0 to 1000000"});
+                 {"--bootstrap: key 'fit.bootstrap' = 4000000000: bootstrap replicates must be an integer from 0 to "
+                  "1000000"});
+  expect_refused(run_command(dir, analyze + " --set layered.points_x=0"),
+                 {"--set: key 'layered.points_x' = 0: ", "must be an integer from 1 to 1000"});
+  expect_refused(run_command(dir, analyze + " --layout funnel"), {"--layout: key 'analysis.layout' = 'funnel'",
+                                                                  "allowed: layered, hopper"});
 }
 
 }  // namespace

@@ -20,15 +20,17 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Where in the input a fault is; what is unknown stays empty (line 0).
+struct InputLocation {
+  std::string file;
+  std::string key;
+  std::size_t line = 0;
+  std::string value;
+};
+
 class InputError : public Error {
  public:
-  /// Where in the input the fault is; what is unknown stays empty (line 0).
-  struct Where {
-    std::string file;
-    std::string key;
-    std::size_t line = 0;
-    std::string value;
-  };
+  using Where = InputLocation;
   explicit InputError(const std::string& message, Where where = {}) : Error(message), where_(std::move(where)) {}
   const Where& where() const { return where_; }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "dilatant/common/constants.hpp"
 #include "dilatant/kernels/contact_settings.hpp"
 #include "dilatant/kernels/law_constants.hpp"
 #include "dilatant/kernels/material.hpp"
@@ -21,7 +22,6 @@ struct Hertz {
   using Constants = std::array<double, constant_count>;
 
   static Constants pair_constants(const ContactSettings&, const MaterialPair& m, double reff, double meff) {
-    const double pi = 3.14159265358979323846;
     const double loge = std::log(m.restitution);
     const double beta = loge / std::sqrt(loge * loge + pi * pi);
     Constants c{};

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "dilatant/common/constants.hpp"
 #include "dilatant/kernels/contact_settings.hpp"
 #include "dilatant/kernels/law_constants.hpp"
 #include "dilatant/kernels/material.hpp"
@@ -19,7 +20,6 @@ struct Hooke {
   using Constants = std::array<double, constant_count>;
 
   static Constants pair_constants(const ContactSettings& s, const MaterialPair& m, double reff, double meff) {
-    const double pi = 3.14159265358979323846;
     const double v = s.characteristic_velocity;
     const double y = m.effective_youngs;
     const double kn = 16.0 / 15.0 * std::sqrt(reff) * y *

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "dilatant/scenarios/config.hpp"
+#include "dilatant/config/config.hpp"
 #include "dilatant/scenarios/scenario.hpp"
 
 namespace dilatant {

@@ -10,12 +10,11 @@
 // Walls are dense layers of the particles themselves, frozen (kinematic) after the
 // packing settled (sheared_bed.hpp).
 //
-// Top-wall control law (shear cells): the top layer is one rigid body of mass M
-// (default: the mass of its particles) moving at (Vw, 0, w). After every step,
-//   w += dt * ((F_z - Pw A) / M - w / tau),   F_z = sum of the z forces on the top-layer particles,
-// and w becomes the z velocity of every top-layer particle for the next step. The
-// damping (time tau, default 1 ms) stops the bed sloshing between the walls; it
-// vanishes on average once the height is steady, so then F_z = Pw A on average.
+// Top-wall control law (shear cells): FloatingWall (floating_wall.hpp), the top layer
+// as one rigid body of mass M (default: the mass of its particles) moving at (Vw, 0, w)
+// under the pressure Pw. The damping (time tau, default 1 ms) stops the bed sloshing
+// between the walls; it vanishes on average once the height is steady, so then
+// F_z = Pw A on average. What tells the three cells apart: cell_parameters.hpp.
 #include <memory>
 
 #include "dilatant/scenarios/scenario.hpp"

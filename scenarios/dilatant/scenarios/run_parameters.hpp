@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "dilatant/engine/simulation.hpp"
-#include "dilatant/scenarios/config.hpp"
+#include "dilatant/config/config.hpp"
 
 namespace dilatant {
 

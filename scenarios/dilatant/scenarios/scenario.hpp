@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "dilatant/engine/simulation.hpp"
-#include "dilatant/scenarios/config.hpp"
+#include "dilatant/config/config.hpp"
 #include "dilatant/scenarios/packing.hpp"
 #include "dilatant/scenarios/run_parameters.hpp"
 #include "dilatant/scenarios/run_state.hpp"

@@ -1,5 +1,4 @@
 #include <stdexcept>
-#include <tbb/task_arena.h>
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
@@ -15,8 +14,7 @@ namespace {
 ProbeLayout make_layout(const FrameSource& reader, const std::vector<std::int64_t>& steps, double cutoff,
                         const AnalysisConfig& config) {
   const PeriodicBox box = PeriodicBox::from_domain(reader.metadata().domain);
-  if (config.layout == "hopper") return hopper_layout(box, config.hopper);
-  if (config.layout != "layered") throw std::invalid_argument("layout '" + config.layout + "' is not layered or hopper");
+  if (config.layout == LayoutKind::hopper) return hopper_layout(box, config.hopper);
   FreeExtent walls;
   if (!config.layered.z_min || !config.layered.z_max) {
     // Walls from the free particles: a cheap pre-pass reading positions only.

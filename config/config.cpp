@@ -1,4 +1,4 @@
-#include "dilatant/scenarios/config.hpp"
+#include "dilatant/config/config.hpp"
 
 #include <cmath>
 #include <cstdio>

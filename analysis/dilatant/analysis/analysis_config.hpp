@@ -1,6 +1,6 @@
 #pragma once
-// Everything `dilatant-analyze` can be told, from a TOML file and/or flags
-// (docs/analysis.md lists them with their defaults).
+// Everything `dilatant-analyze` can be told (docs/analysis.md lists it with the
+// defaults); analysis_keys.hpp reads it from the TOML file, --set and the flags.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -20,6 +20,11 @@ struct FrameWindow {
   std::pair<std::size_t, std::size_t> resolve(std::size_t frame_count) const;
 };
 
+// Which probe layout measures the fields (probe_layout.hpp).
+enum class LayoutKind { layered, hopper };
+const char* name_of(LayoutKind kind);                  // "layered", "hopper"
+LayoutKind layout_kind_from_name(const std::string& name);  // throws std::invalid_argument
+
 struct AnalysisConfig {
   std::vector<std::string> inputs;
   std::vector<std::string> labels;  // one per input, default from the file name
@@ -33,7 +38,7 @@ struct AnalysisConfig {
   std::vector<std::string> contact_keywords;  // the compute's keywords; empty: from the column count
   std::vector<int> wall_types;                // atom types of wall particles (kinematic)
 
-  std::string layout = "layered";  // or "hopper"
+  LayoutKind layout = LayoutKind::layered;
   double cutoff_diameters = 3.0;   // c = cutoff_diameters * mean_diameter of the file
   std::optional<double> cutoff;    // m, overrides cutoff_diameters
   ContactWeight contact_weight = ContactWeight::line_integral;
@@ -51,9 +56,6 @@ struct AnalysisConfig {
   std::string python = "/usr/bin/python3";
   std::string plot_script;  // default: plot_profiles.py next to the sources
 };
-
-// Reads a TOML file into `config` (keys in docs/analysis.md); unknown keys are errors.
-void load_toml_config(const std::string& path, AnalysisConfig& config);
 
 ContactWeight parse_contact_weight(const std::string& text);
 

@@ -1,5 +1,6 @@
 #pragma once
-// The one configuration type of every scenario: a schema of typed keys (dotted
+// The one configuration type of every program (the scenario executables and
+// dilatant-analyze): a schema of typed keys (dotted
 // names "section.key", SI units, a default and an allowed range each), values read
 // from TOML files and `--set key=value` assignments, and the resolved TOML written
 // beside the results. Every rejection is a ConfigError naming the source (file or

@@ -20,6 +20,8 @@
 namespace {
 
 using dilatant::Group;
+using dilatant::pi;
+using dilatant::pi;
 using dilatant::Simulation;
 using dilatant::Vec3d;
 

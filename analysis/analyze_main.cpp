@@ -1,5 +1,6 @@
 // dilatant-analyze: frame files -> coarse-grained profiles, fits and (optionally) figures.
-// Options are documented in docs/analysis.md; flags override the TOML file's values.
+// Options are documented in docs/analysis.md: keys of the shared configuration schema
+// (analysis_keys.hpp) from --config, then --set, then the flags that stand for keys.
 #include <CLI/CLI.hpp>
 #include <tbb/task_arena.h>
 
@@ -11,8 +12,11 @@
 #include <new>
 #include <iostream>
 #include <sstream>
+#include <variant>
 
+#include "dilatant/analysis/analysis_keys.hpp"
 #include "dilatant/analysis/pipeline.hpp"
+#include "dilatant/config/config.hpp"
 #include "dilatant/version.hpp"
 #include "plot_script_path.hpp"
 
@@ -51,22 +55,33 @@ void print_summary(const AnalysisResult& r, double seconds) {
   std::printf("analysis took %.2f s\n", seconds);
 }
 
+// "z_min:z_max" in m into layered.z_min and layered.z_max.
+void assign_z_range(dilatant::Config& keys, const std::string& text) {
+  const std::size_t colon = text.find(':');
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument("no colon");
+    std::size_t used_lo = 0, used_hi = 0;
+    const std::string lo = text.substr(0, colon), hi = text.substr(colon + 1);
+    const double z_lo = std::stod(lo, &used_lo), z_hi = std::stod(hi, &used_hi);
+    if (used_lo != lo.size() || used_hi != hi.size()) throw std::invalid_argument("trailing text");
+    keys.assign_value("layered.z_min", z_lo, "--z-range");
+    keys.assign_value("layered.z_max", z_hi, "--z-range");
+  } catch (const std::logic_error&) {  // std::stod's invalid_argument and out_of_range
+    throw dilatant::ConfigError("--z-range '" + text + "': expected z_min:z_max, two numbers in m");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Coarse-grain dilatant frame files into phi, mu and I profiles, fit phi(I) and mu(I), plot"};
   AnalysisConfig config;
-  std::string config_file, window, contact_stress, z_range;
-  double cutoff_diameters = 0, cutoff = 0, fit_i_min = 0, fit_i_max = 0;
-  std::size_t bootstrap = 0, positions = 0;
-  std::uint64_t seed = 0;
-  int threads = 0;
-  std::string layout, reference, python, plot_script = default_plot_script();
+  std::string config_file, z_range, contact_keywords;
+  std::vector<std::string> sets;
 
   app.add_option("frames", config.inputs, "frame files (HDF5) or LIGGGHTS/LAMMPS dump custom files to analyse")
       ->required()
       ->check(CLI::ExistingFile);
-  std::string contact_keywords;
   app.add_option("--contacts", config.contact_dumps,
                  "dump local files of compute pair/gran/local, one per dump input, in order")
       ->delimiter(',')
@@ -77,54 +92,42 @@ int main(int argc, char** argv) {
   app.add_option("--out", config.out_dir, "output directory")->required();
   app.add_option("--config", config_file, "TOML file with [analysis], [layered], [hopper], [fit], [plot]")
       ->check(CLI::ExistingFile);
+  app.add_option("--set", sets, "override one key: --set section.key=value (repeatable)");
   app.add_option("--labels", config.labels, "series labels, one per frame file")->delimiter(',');
-  app.add_option("--window", window, "frames first:last (indices, last exclusive, negative from the end)");
-  app.add_option("--layout", layout, "probe layout: layered or hopper");
-  app.add_option("--cutoff-diameters", cutoff_diameters, "Lucy cutoff in mean diameters (default 3)");
-  app.add_option("--cutoff", cutoff, "Lucy cutoff in m (overrides --cutoff-diameters)");
-  app.add_option("--contact-stress", contact_stress, "line (exact branch integral, default) or point");
-  app.add_option("--positions", positions, "probe positions along z (default 30)");
   app.add_option("--z-range", z_range, "layered: z_min:z_max in m (default: from the walls)");
-  app.add_option("--fit-I-min", fit_i_min, "fit only positions with I >= this");
-  app.add_option("--fit-I-max", fit_i_max, "fit only positions with I <= this");
-  app.add_option("--bootstrap", bootstrap, "bootstrap replicates (default 1000)");
-  app.add_option("--seed", seed, "bootstrap seed (default 1)");
-  app.add_option("--reference-fits", reference, "fits.json whose mu_s classifies points and whose lines are drawn");
-  app.add_option("--threads", threads, "worker threads (default: all cores)");
+  // The flags that stand for keys: each given one assigns its keys after the file and --set.
+  std::vector<std::string> flag_values(key_flags().size());
+  for (std::size_t k = 0; k < key_flags().size(); ++k)
+    app.add_option(key_flags()[k].flag, flag_values[k], key_flags()[k].help);
+  app.get_option("--plot-script")->default_str(default_plot_script());
   app.add_flag("--overwrite", config.overwrite, "replace existing outputs in --out");
-  app.add_flag("--plot", config.plot, "also draw the figures (runs plot_profiles.py)");
-  app.add_option("--python", python, "Python with matplotlib (default /usr/bin/python3)");
-  app.add_option("--plot-script", plot_script, "path to plot_profiles.py")->capture_default_str();
+  bool plot = false;
+  app.add_flag("--plot", plot, "also draw the figures (runs plot_profiles.py)");
   app.set_version_flag("--version", dilatant::version_line("dilatant-analyze"));
   CLI11_PARSE(app, argc, argv);
 
   try {
-    config.plot_script = plot_script;
-    if (!config_file.empty()) load_toml_config(config_file, config);
-    if (app.count("--window")) config.window = FrameWindow::parse(window);
-    if (app.count("--layout")) config.layout = layout;
-    if (app.count("--cutoff-diameters")) config.cutoff_diameters = cutoff_diameters;
-    if (app.count("--cutoff")) config.cutoff = cutoff;
-    if (app.count("--contact-stress")) config.contact_weight = parse_contact_weight(contact_stress);
-    if (app.count("--positions")) config.layered.positions = config.hopper.positions = positions;
-    if (app.count("--z-range")) {
-      const std::size_t colon = z_range.find(':');
-      if (colon == std::string::npos) throw std::invalid_argument("--z-range must be z_min:z_max");
-      config.layered.z_min = std::stod(z_range.substr(0, colon));
-      config.layered.z_max = std::stod(z_range.substr(colon + 1));
+    dilatant::Config keys;
+    add_analysis_keys(keys);
+    keys.set_default("plot.script", default_plot_script());
+    if (!config_file.empty()) keys.load_file(config_file);
+    for (const std::string& s : sets) keys.assign(s, "--set");
+    for (std::size_t k = 0; k < key_flags().size(); ++k) {
+      const KeyFlag& f = key_flags()[k];
+      if (app.count(f.flag) == 0) continue;
+      for (const std::string& key : f.keys) {
+        // A text key takes the word as it is (a path may look like a number); the rest parse as TOML.
+        if (std::holds_alternative<std::string>(keys.value(key)))
+          keys.assign_value(key, flag_values[k], f.flag);
+        else
+          keys.assign(key + "=" + flag_values[k], f.flag);
+      }
     }
-    if (app.count("--fit-I-min")) config.fit_I_min = fit_i_min;
-    if (app.count("--fit-I-max")) config.fit_I_max = fit_i_max;
-    if (app.count("--bootstrap")) config.bootstrap.replicates = bootstrap;
-    if (app.count("--seed")) config.bootstrap.seed = seed;
-    if (app.count("--reference-fits")) config.reference_fits = reference;
-    if (app.count("--threads")) config.threads = threads;
-    if (app.count("--contact-keywords")) {
-      std::istringstream words(contact_keywords);
-      for (std::string w; words >> w;) config.contact_keywords.push_back(w);
-    }
-    if (app.count("--python")) config.python = python;
-    if (app.count("--plot-script")) config.plot_script = plot_script;
+    if (!z_range.empty()) assign_z_range(keys, z_range);
+    if (plot) keys.assign_value("plot.enabled", true, "--plot");
+    apply_keys(keys, config);
+    std::istringstream words(contact_keywords);
+    for (std::string w; words >> w;) config.contact_keywords.push_back(w);
     validate(config);
 
     const auto start = std::chrono::steady_clock::now();
