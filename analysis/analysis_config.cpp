@@ -1,7 +1,10 @@
 #include "dilatant/analysis/analysis_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <initializer_list>
 #include <stdexcept>
 
 namespace dilatant::analysis {

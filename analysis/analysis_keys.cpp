@@ -1,8 +1,14 @@
 #include "dilatant/analysis/analysis_keys.hpp"
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+
+#include "dilatant/analysis/fits.hpp"
+#include "dilatant/analysis/probe_layout.hpp"
 
 namespace dilatant::analysis {
 

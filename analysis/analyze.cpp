@@ -1,9 +1,15 @@
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "dilatant/analysis/analysis_config.hpp"
+#include "dilatant/analysis/fits.hpp"
 #include "dilatant/analysis/frame_source.hpp"
 #include "dilatant/analysis/pipeline.hpp"
+#include "dilatant/analysis/profile.hpp"
 
 namespace dilatant::analysis {
 

@@ -1,11 +1,22 @@
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "dilatant/analysis/analysis_config.hpp"
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
 #include "dilatant/analysis/frame_source.hpp"
+#include "dilatant/analysis/periodic_box.hpp"
 #include "dilatant/analysis/pipeline.hpp"
+#include "dilatant/analysis/probe_layout.hpp"
+#include "dilatant/analysis/profile.hpp"
 #include "dilatant/analysis/profile_accumulator.hpp"
 #include "dilatant/io/frame_reader.hpp"
+#include "dilatant/io/run_metadata.hpp"
 
 namespace dilatant::analysis {
 

@@ -2,20 +2,28 @@
 // Options are documented in docs/analysis.md: keys of the shared configuration schema
 // (analysis_keys.hpp) from --config, then --set, then the flags that stand for keys.
 #include <CLI/CLI.hpp>
-#include <tbb/task_arena.h>
-
+#include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <cmath>
-#include <string>
 #include <cstdio>
-#include <new>
+#include <exception>
+#include <filesystem>
 #include <iostream>
+#include <memory>
+#include <new>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <tbb/task_arena.h>
 #include <variant>
+#include <vector>
 
+#include "dilatant/analysis/analysis_config.hpp"
 #include "dilatant/analysis/analysis_keys.hpp"
+#include "dilatant/analysis/fits.hpp"
+#include "dilatant/analysis/periodic_box.hpp"
 #include "dilatant/analysis/pipeline.hpp"
+#include "dilatant/analysis/profile.hpp"
 #include "dilatant/config/config.hpp"
 #include "dilatant/version.hpp"
 #include "plot_script_path.hpp"

@@ -1,11 +1,20 @@
-#include "dilatant/common/constants.hpp"
 #include "dilatant/analysis/cg_frame.hpp"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "dilatant/analysis/periodic_box.hpp"
+#include "dilatant/common/constants.hpp"
+#include "dilatant/io/frame.hpp"
+#include "dilatant/io/run_metadata.hpp"
 
 namespace dilatant::analysis {
 

@@ -1,7 +1,11 @@
 #include "dilatant/analysis/coarse_grainer.hpp"
 
+#include <cstddef>
+#include <cstdint>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include "dilatant/analysis/periodic_box.hpp"
 
 namespace dilatant::analysis {
 

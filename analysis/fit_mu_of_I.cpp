@@ -1,10 +1,14 @@
 // mu(I) = mu_s + (mu_2 - mu_s) I / (I_0 + I). The model is linear in (mu_s, mu_2) for a
 // fixed I_0, so a scan over log I_0 with a 2x2 least-squares solve gives a start that
 // Levenberg-Marquardt then refines in (mu_s, mu_2, ln I_0) (ln keeps I_0 > 0).
+#include <Eigen/Core>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "bootstrap.hpp"
 #include "dilatant/analysis/fits.hpp"

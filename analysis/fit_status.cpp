@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <string>
 #include <utility>
 
 #include "dilatant/analysis/fits.hpp"

@@ -2,19 +2,31 @@
 // name) and `dump local` pair contacts of compute pair/gran/local (columns by the
 // compute's keywords). Frames are found by an index of each file's ITEM: TIMESTEP
 // lines and parsed when read.
+#include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <fstream>
+#include <initializer_list>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
-#include "dilatant/common/constants.hpp"
-#include "dilatant/common/text_number.hpp"
 #include "dilatant/analysis/frame_source.hpp"
 #include "dilatant/analysis/periodic_box.hpp"
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/text_number.hpp"
+#include "dilatant/io/frame.hpp"
+#include "dilatant/io/frame_reader.hpp"
+#include "dilatant/io/run_metadata.hpp"
 
 namespace dilatant::analysis {
 

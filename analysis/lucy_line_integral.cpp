@@ -5,7 +5,9 @@
 //   int q^4 dt = m^4 t + 2 m^2 beta^2 t^3 / 3 + beta^4 t^5 / 5
 //   int q^3 dt = t q^3 / 4 + 3 m^2 t q / 8 + 3 m^4 / (8 beta) asinh(beta t / m)
 // integrated over the part of the segment inside the cutoff sphere (|t| < sqrt(c^2-m^2)/beta).
+#include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 
 #include "dilatant/analysis/lucy_kernel.hpp"
 

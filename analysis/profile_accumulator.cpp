@@ -1,8 +1,14 @@
 #include "dilatant/analysis/profile_accumulator.hpp"
 
+#include <Eigen/Core>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+#include <string>
+
+#include "dilatant/analysis/derived_fields.hpp"
 
 namespace dilatant::analysis {
 

@@ -1,5 +1,11 @@
+#include <Eigen/Core>
+#include <cstddef>
+#include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "dilatant/analysis/derived_fields.hpp"
 #include "dilatant/analysis/profile.hpp"
 
 namespace dilatant::analysis {

@@ -1,14 +1,16 @@
 // profiles.h5: one group per series under /profiles, one 1-D dataset per column (and
 // its _se), with units attributes; layout and source as group attributes.
-#include <hdf5.h>
-
+#include <Eigen/Core>
 #include <cstdint>
 #include <cstdio>
+#include <hdf5.h>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "dilatant/analysis/pipeline.hpp"
+#include "dilatant/analysis/profile.hpp"
 
 namespace dilatant::analysis {
 

@@ -4,9 +4,14 @@
 // {"phi_c": 0.59, ...}.
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "dilatant/analysis/analysis_config.hpp"
 #include "dilatant/analysis/pipeline.hpp"
 
 namespace dilatant::analysis {

@@ -1,12 +1,21 @@
 // profiles.csv and fits.json (profiles.h5 in profile_h5.cpp).
+#include <Eigen/Core>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "dilatant/analysis/analysis_config.hpp"
+#include "dilatant/analysis/fits.hpp"
 #include "dilatant/analysis/pipeline.hpp"
+#include "dilatant/analysis/profile.hpp"
 
 namespace dilatant::analysis {
 

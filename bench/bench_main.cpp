@@ -6,20 +6,40 @@
 //                                                 shear_cell, shear_cell_gravity, chute, hopper (53,125), box_planar
 // Set-up (settling, tiling, the first force evaluation) is outside the timed loop;
 // every benchmark uses wall-clock time, since the work runs on TBB worker threads.
-#include <benchmark/benchmark.h>
-
 #include <algorithm>
+#include <benchmark/benchmark.h>
 #include <cstdio>
+#include <exception>
 #include <map>
-#include <thread>
 #include <memory>
 #include <string>
+#include <thread>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "bench_support.hpp"
-#include "workloads.hpp"
+#include "dilatant/common/constants.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/cell_grid.hpp"
+#include "dilatant/engine/contact_model.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/force_settings.hpp"
+#include "dilatant/engine/force_task_plan.hpp"
+#include "dilatant/engine/neighbor_list.hpp"
+#include "dilatant/engine/pair_contacts.hpp"
+#include "dilatant/engine/particle_rows.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/scheduler.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/kernels/contact_settings.hpp"
+#include "dilatant/kernels/hertz.hpp"
+#include "dilatant/kernels/hooke.hpp"
+#include "dilatant/kernels/pair_kernel.hpp"
 #include "dilatant/kernels/simd.hpp"
+#include "dilatant/scenarios/sheared_bed.hpp"
 #include "dilatant/version.hpp"
+#include "workloads.hpp"
 
 namespace {
 

@@ -5,13 +5,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <thread>
-
 #include <malloc.h>
+#include <thread>
 #include <unistd.h>
+#include <vector>
 
 #include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/error.hpp"
+#include "dilatant/engine/pair_contacts.hpp"
 #include "dilatant/kernels/material.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 

@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "dilatant/engine/contact_model.hpp"
+#include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/simulation.hpp"
 #include "dilatant/scenarios/sheared_bed.hpp"
 

@@ -6,13 +6,20 @@
 //   Velocities: id vx vy vz omegax omegay omegaz
 // Ids are dilatant's plus one (LAMMPS ids start at 1). Every number is printed with
 // %.17g, so it reads back to the same double; the diameter is 2r, exact in binary.
-#include <cstdio>
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
 
 #include "bench_support.hpp"
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/error.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/kernels/material.hpp"
+#include "dilatant/scenarios/sheared_bed.hpp"
 #include "dilatant/version.hpp"
 
 int main(int argc, char** argv) {

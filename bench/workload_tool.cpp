@@ -5,13 +5,19 @@
 //   dilatant-bench-workload export NAME DATA [--stl FILE]     # LIGGGHTS data file (+ walls as STL)
 //   dilatant-bench-workload box-insertion DATA                # box_planar before settling
 //   dilatant-bench-workload info NAME                         # particles, box, walls, origin
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <array>
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/wall.hpp"
+#include "dilatant/scenarios/scenario.hpp"
 #include "dilatant/version.hpp"
 #include "workloads.hpp"
 

@@ -1,17 +1,23 @@
 #include "workloads.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/error.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/wall.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "dilatant/scenarios/box.hpp"
 #include "dilatant/scenarios/hopper.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
-#include "dilatant/scenarios/packing.hpp"
 #include "dilatant/scenarios/particle_wall_cell.hpp"
 
 #ifndef DILATANT_BENCH_CACHE_DIR

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dilatant/config/config.hpp"
+#include "dilatant/engine/simulation.hpp"
 #include "dilatant/scenarios/run_parameters.hpp"
 #include "dilatant/scenarios/run_state.hpp"
 #include "dilatant/scenarios/scenario.hpp"

@@ -4,9 +4,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <sstream>
-
+#include <system_error>
 #include <toml++/toml.h>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace dilatant {
 

@@ -1,5 +1,5 @@
 // libFuzzer target: the LIGGGHTS data file reader (box.import_data). Any exception
-// but dilatant::Error (an InputError) is a bug; so is a crash or a sanitizer report.
+// but dilatant::InputError is a bug; so is a crash or a sanitizer report.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   try {
     dilatant::read_data_file(in, "fuzz.data");
-  } catch (const dilatant::Error&) {
+  } catch (const dilatant::InputError&) {
   }
   return 0;
 }

@@ -1,5 +1,5 @@
 // libFuzzer target: the LIGGGHTS/LAMMPS dump reader (box.import). Any exception but
-// dilatant::Error (an InputError) is a bug; so is a crash or a sanitizer report.
+// dilatant::InputError is a bug; so is a crash or a sanitizer report.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   try {
     dilatant::read_dump(in, "fuzz.dump");
-  } catch (const dilatant::Error&) {
+  } catch (const dilatant::InputError&) {
   }
   return 0;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "hdf5_access.hpp"
+#include "hdf5_handle.hpp"
 #include "metadata_io.hpp"
 
 namespace dilatant::io::detail {

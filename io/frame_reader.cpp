@@ -1,11 +1,14 @@
 #include "dilatant/io/frame_reader.hpp"
 
 #include <algorithm>
+#include <hdf5.h>
 #include <map>
+#include <utility>
 
 #include "dilatant/io/io_error.hpp"
 #include "frame_index.hpp"
 #include "hdf5_access.hpp"
+#include "hdf5_handle.hpp"
 #include "metadata_io.hpp"
 
 namespace dilatant::io {

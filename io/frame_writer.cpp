@@ -1,13 +1,14 @@
 #include "dilatant/io/frame_writer.hpp"
 
-#include <sys/stat.h>
-
 #include <algorithm>
+#include <hdf5.h>
+#include <sys/stat.h>
 #include <vector>
 
 #include "dilatant/io/io_error.hpp"
 #include "frame_index.hpp"
 #include "hdf5_access.hpp"
+#include "hdf5_handle.hpp"
 #include "metadata_io.hpp"
 #include "space_reservation.hpp"
 #include "viewer_datasets.hpp"

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "dilatant/io/io_error.hpp"
+#include "hdf5_handle.hpp"
 
 namespace dilatant::io::detail {
 

@@ -1,16 +1,15 @@
 #pragma once
 // Typed reads and writes of the datasets and attributes the frame format uses.
 // Every failure throws IoError("<file>: <object path>: <what went wrong>").
-#include <hdf5.h>
-
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <hdf5.h>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
-
-#include "hdf5_handle.hpp"
 
 namespace dilatant::io::detail {
 
@@ -25,6 +24,7 @@ struct Location {
 
 // Map a C++ element type to its native HDF5 memory type and little-endian file type.
 template <class T> struct H5TypeOf;
+
 template <> struct H5TypeOf<double> {
   static hid_t memory() { return H5T_NATIVE_DOUBLE; }
   static hid_t file() { return H5T_IEEE_F64LE; }

@@ -1,8 +1,10 @@
 #include "metadata_io.hpp"
 
+#include <array>
 #include <cstdio>
 
-#include "dilatant/io/io_error.hpp"
+#include "hdf5_access.hpp"
+#include "hdf5_handle.hpp"
 
 namespace dilatant::io::detail {
 

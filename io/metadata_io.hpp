@@ -1,10 +1,10 @@
 #pragma once
+#include <hdf5.h>
 // Root and /domain attributes <-> RunMetadata, and the frame group naming rule.
 #include <cstdint>
 #include <string>
 
 #include "dilatant/io/run_metadata.hpp"
-#include "hdf5_access.hpp"
 
 namespace dilatant::io::detail {
 

@@ -1,6 +1,7 @@
 #pragma once
 // XDMF 3 description of the frames for ParaView's Xdmf3 readers: per frame, the
 // particles (one Polyvertex cell each) and the pair contacts (one line each).
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>

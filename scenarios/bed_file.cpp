@@ -1,8 +1,7 @@
 #include "dilatant/scenarios/bed_file.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -10,8 +9,15 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <system_error>
+#include <type_traits>
+#include <unistd.h>
+#include <utility>
 
 #include "dilatant/common/error.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
 
 namespace dilatant {
 

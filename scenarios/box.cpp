@@ -1,18 +1,34 @@
-#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/box.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <vector>
 
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/config/config.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/engine/wall.hpp"
 #include "dilatant/scenarios/lammps_data.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 #include "dilatant/scenarios/packing.hpp"
+#include "dilatant/scenarios/run_parameters.hpp"
+#include "dilatant/scenarios/run_state.hpp"
+#include "dilatant/scenarios/scenario.hpp"
 
 namespace dilatant {
 
 namespace {
-
 
 Vec3d vec(const Real3& a) { return {a[0], a[1], a[2]}; }
 

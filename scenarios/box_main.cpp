@@ -1,4 +1,6 @@
 // dilatant-box: the generic box (insertion or LIGGGHTS dump import/export). See docs/scenarios.md.
+#include <memory>
+
 #include "dilatant/scenarios/box.hpp"
 #include "dilatant/scenarios/runner.hpp"
 

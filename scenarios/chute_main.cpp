@@ -1,4 +1,6 @@
 // dilatant-chute: the vertical chute (fixed particle walls, gravity along x). See docs/scenarios.md.
+#include <memory>
+
 #include "dilatant/scenarios/particle_wall_cell.hpp"
 #include "dilatant/scenarios/runner.hpp"
 

@@ -1,19 +1,27 @@
 // dilatant-demo: builds a dense bed between frozen particle walls, shears it and
 // reports what the engine did (throughput, contacts, the velocity profile).
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
-#include "dilatant/engine/error.hpp"
+#include "dilatant/common/error.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/neighbor_list.hpp"
+#include "dilatant/engine/pair_contacts.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "dilatant/kernels/simd.hpp"
-#include "dilatant/version.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 #include "dilatant/scenarios/packing.hpp"
 #include "dilatant/scenarios/sheared_bed.hpp"
+#include "dilatant/version.hpp"
 
 namespace {
 dilatant::ShearedBed load_bed(const std::string& path) {

@@ -1,7 +1,11 @@
 #include "dilatant/scenarios/floating_wall.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <memory>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/simulation.hpp"
 #include "dilatant/scenarios/run_state.hpp"

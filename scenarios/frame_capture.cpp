@@ -1,7 +1,13 @@
 #include "dilatant/scenarios/frame_capture.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <numeric>
+#include <vector>
+
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/particle_store.hpp"
 
 namespace dilatant {
 

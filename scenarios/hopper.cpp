@@ -1,22 +1,40 @@
-#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/hopper.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-
+#include <cstdlib>
 #include <filesystem>
+#include <functional>
+#include <initializer_list>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
-#include "dilatant/engine/error.hpp"
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/error.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/config/config.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/engine/wall.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "dilatant/scenarios/lammps_data.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 #include "dilatant/scenarios/packing.hpp"
+#include "dilatant/scenarios/run_parameters.hpp"
+#include "dilatant/scenarios/scenario.hpp"
 #include "dilatant/scenarios/slab_profiles.hpp"
 
 namespace dilatant {
 
 namespace {
-
 
 struct HopperShape {
   double outlet = 0, tan_angle = 0, wall_height = 0, depth = 0;

@@ -1,4 +1,6 @@
 // dilatant-hopper: the pseudo-2D hopper with outlet recycling. See docs/scenarios.md.
+#include <memory>
+
 #include "dilatant/scenarios/hopper.hpp"
 #include "dilatant/scenarios/runner.hpp"
 

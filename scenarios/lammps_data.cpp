@@ -2,15 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "dilatant/common/constants.hpp"  // pi: MY_PI of LAMMPS
 #include "dilatant/common/error.hpp"
 #include "dilatant/common/text_number.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
 
 namespace dilatant {
 

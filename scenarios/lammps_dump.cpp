@@ -1,14 +1,21 @@
 #include "dilatant/scenarios/lammps_dump.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
+#include <iterator>
 #include <map>
+#include <memory>
 #include <sstream>
+#include <utility>
 
 #include "dilatant/common/error.hpp"
 #include "dilatant/common/text_number.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
 
 namespace dilatant {
 

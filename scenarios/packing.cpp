@@ -1,15 +1,27 @@
-#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/packing.hpp"
 
-#include "dilatant/scenarios/stop_request.hpp"
-
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <sstream>
+#include <string>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
-#include "dilatant/engine/error.hpp"
+#include "dilatant/common/constants.hpp"
 #include "dilatant/common/counter_rng.hpp"
+#include "dilatant/common/error.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/scenarios/stop_request.hpp"
 
 namespace dilatant {
 

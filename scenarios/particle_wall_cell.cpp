@@ -2,12 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <initializer_list>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/config/config.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "dilatant/scenarios/cell_parameters.hpp"
 #include "dilatant/scenarios/floating_wall.hpp"
 #include "dilatant/scenarios/packing.hpp"
+#include "dilatant/scenarios/run_parameters.hpp"
+#include "dilatant/scenarios/run_state.hpp"
 #include "dilatant/scenarios/sheared_bed.hpp"
 #include "dilatant/scenarios/slab_profiles.hpp"
 

@@ -1,10 +1,18 @@
-#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/run_parameters.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-
+#include <string>
 #include <unistd.h>
+
+#include "dilatant/common/constants.hpp"
+#include "dilatant/config/config.hpp"
+#include "dilatant/engine/contact_model.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/kernels/contact_settings.hpp"
+#include "dilatant/kernels/hooke.hpp"
+#include "dilatant/kernels/material.hpp"
 
 namespace dilatant {
 

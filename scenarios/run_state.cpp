@@ -1,15 +1,17 @@
 #include "dilatant/scenarios/run_state.hpp"
 
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
-#include "dilatant/engine/binary_stream.hpp"
 #include "dilatant/common/error.hpp"
+#include "dilatant/engine/binary_stream.hpp"
 
 namespace dilatant {
 

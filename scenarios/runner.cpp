@@ -1,26 +1,44 @@
 #include "dilatant/scenarios/runner.hpp"
 
-#include <unistd.h>
-
+#include <CLI/CLI.hpp>
 #include <algorithm>
+#include <chrono>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <new>
 #include <optional>
-
-#include <CLI/CLI.hpp>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <type_traits>
+#include <unistd.h>
+#include <utility>
+#include <vector>
 
 #include "dilatant/common/error.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/config/config.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/engine/wall.hpp"
 #include "dilatant/io/frame_writer.hpp"
-#include "dilatant/io/io_error.hpp"
+#include "dilatant/io/run_metadata.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "dilatant/kernels/simd.hpp"
 #include "dilatant/scenarios/bed_file.hpp"
 #include "dilatant/scenarios/frame_capture.hpp"
+#include "dilatant/scenarios/packing.hpp"
 #include "dilatant/scenarios/progress.hpp"
+#include "dilatant/scenarios/run_parameters.hpp"
+#include "dilatant/scenarios/run_state.hpp"
 #include "dilatant/scenarios/series_file.hpp"
 #include "dilatant/scenarios/stop_request.hpp"
 #include "dilatant/version.hpp"
@@ -459,8 +477,9 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
     std::fprintf(stderr, "%s: out of memory (the input asks for more than this machine has)\n", program.c_str());
   } catch (const std::exception& e) {
     // The project's errors and the file system's are the user's to fix; anything else is a bug.
+    const char* what = e.what();
     const bool expected = dynamic_cast<const Error*>(&e) != nullptr || dynamic_cast<const fs::filesystem_error*>(&e) != nullptr;
-    std::fprintf(stderr, "%s: %s%s\n", program.c_str(), expected ? "" : "internal error: ", e.what());
+    std::fprintf(stderr, "%s: %s%s\n", program.c_str(), expected ? "" : "internal error: ", what);
   }
   return 1;
 }

@@ -1,4 +1,6 @@
 // dilatant-shear-cell-gravity: the shear cell with gravity along -z. See docs/scenarios.md.
+#include <memory>
+
 #include "dilatant/scenarios/particle_wall_cell.hpp"
 #include "dilatant/scenarios/runner.hpp"
 

@@ -1,4 +1,6 @@
 // dilatant-shear-cell: the shear cell without gravity (top wall at Vw, floating under Pw). See docs/scenarios.md.
+#include <memory>
+
 #include "dilatant/scenarios/particle_wall_cell.hpp"
 #include "dilatant/scenarios/runner.hpp"
 

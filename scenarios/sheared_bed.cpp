@@ -1,9 +1,20 @@
-#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/sheared_bed.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
 
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/engine/wall.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "dilatant/scenarios/packing.hpp"
 
 namespace dilatant {

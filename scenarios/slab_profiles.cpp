@@ -1,13 +1,16 @@
-#include "dilatant/common/constants.hpp"
 #include "dilatant/scenarios/slab_profiles.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "dilatant/common/constants.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/particle_store.hpp"
 
 namespace dilatant {
-
-namespace {
-}
 
 std::vector<std::string> slab_columns(std::size_t slabs, int velocity_axis) {
   std::vector<std::string> out;

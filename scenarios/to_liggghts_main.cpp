@@ -2,15 +2,24 @@
 // from one frame of a frame file (frames.h5) or from a LIGGGHTS/LAMMPS dump.
 // docs/scenarios.md "One state in LIGGGHTS and in dilatant".
 #include <CLI/CLI.hpp>
-
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dilatant/common/constants.hpp"
 #include "dilatant/common/error.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_reader.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "dilatant/scenarios/lammps_data.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 

@@ -2,16 +2,22 @@
 // probes and a 7,400-particle shear-cell frame at 480 probes well under a second on
 // 2 cores, and a 200-frame analysis in under a minute. All on 2 threads.
 #include <benchmark/benchmark.h>
-#include <tbb/task_arena.h>
-
 #include <filesystem>
+#include <map>
+#include <string>
+#include <tbb/task_arena.h>
+#include <vector>
 
+#include "dilatant/analysis/analysis_config.hpp"
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
+#include "dilatant/analysis/periodic_box.hpp"
 #include "dilatant/analysis/pipeline.hpp"
 #include "dilatant/analysis/probe_layout.hpp"
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_reader.hpp"
 #include "dilatant/io/frame_writer.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "dilatant/version.hpp"
 #include "synthetic_granular_frame.hpp"
 

@@ -1,6 +1,8 @@
 #include "synthetic_granular_frame.hpp"
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "dilatant/common/constants.hpp"
 #include "dilatant/common/counter_rng.hpp"

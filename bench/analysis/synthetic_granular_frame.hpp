@@ -2,6 +2,8 @@
 // Frames with the study's particle counts and densities for timing: random positions
 // at phi ~ 0.58, diameters 0.64-0.96 mm, random velocities, and three contacts per
 // particle with branches of contact length (so segments sit where real ones would).
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "dilatant/io/frame.hpp"

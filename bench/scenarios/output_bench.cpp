@@ -6,20 +6,29 @@
 // BM_FrameOutput reports output_share: (one frame + the rows between two frames) over
 // the engine time of the steps between two frames at the default cadence (0.1 s of
 // 1 us steps, rows every 1 ms). The issue asks for output_share < 0.1.
+#include <benchmark/benchmark.h>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
 #include <unistd.h>
 
-#include <chrono>
-#include <filesystem>
-#include <memory>
-
-#include <benchmark/benchmark.h>
-
 #include "bench_support.hpp"
+#include "dilatant/common/constants.hpp"
+#include "dilatant/config/config.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_writer.hpp"
-#include "dilatant/version.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "dilatant/scenarios/frame_capture.hpp"
 #include "dilatant/scenarios/particle_wall_cell.hpp"
 #include "dilatant/scenarios/run_parameters.hpp"
+#include "dilatant/scenarios/scenario.hpp"
+#include "dilatant/scenarios/sheared_bed.hpp"
+#include "dilatant/version.hpp"
 
 namespace {
 

@@ -1,11 +1,13 @@
 // The command line: frames -> profiles, fits and figures in one call.
-#include <gtest/gtest.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
+#include <initializer_list>
+#include <string>
 
 #include "lattice_shear_cell.hpp"
+#include "synthetic_frames.hpp"
 
 namespace dilatant::analysis::test {
 namespace {

@@ -1,10 +1,19 @@
 // The parallel evaluation gives bitwise the same fields for 1 and 2 threads.
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <memory>
+#include <string>
 #include <tbb/task_arena.h>
+#include <vector>
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
+#include "dilatant/analysis/point_fields.hpp"
 #include "dilatant/common/counter_rng.hpp"
+#include "dilatant/io/frame.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "synthetic_frames.hpp"
 
 namespace dilatant::analysis::test {

@@ -1,11 +1,13 @@
 // The fits recover known constants from synthetic noisy data, and their error bars
 // match the actual scatter of the estimates.
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <cstdint>
+#include <gtest/gtest.h>
+#include <string>
+#include <vector>
 
-#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/analysis/fits.hpp"
+#include "dilatant/common/counter_rng.hpp"
 
 namespace dilatant::analysis {
 namespace {

@@ -1,13 +1,26 @@
 // dilatant-analyze on LIGGGHTS's own output: dump custom particles plus dump local pair
 // contacts (tests/data/liggghts/cg, a bed settled by /usr/bin/liggghts, bed.in).
-#include <gtest/gtest.h>
-
+#include <Eigen/Core>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
 #include <fstream>
+#include <gtest/gtest.h>
+#include <initializer_list>
+#include <memory>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "dilatant/analysis/analysis_config.hpp"
+#include "dilatant/analysis/fits.hpp"
 #include "dilatant/analysis/frame_source.hpp"
 #include "dilatant/analysis/pipeline.hpp"
+#include "dilatant/analysis/profile.hpp"
+#include "dilatant/io/frame.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "synthetic_frames.hpp"
 
 namespace dilatant::analysis {

@@ -1,11 +1,13 @@
 // The Lucy kernel: normalisation, gradient, and the closed-form line integral.
-#include <gtest/gtest.h>
-
+#include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
+#include <gtest/gtest.h>
+#include <memory>
 
+#include "dilatant/analysis/lucy_kernel.hpp"
 #include "dilatant/common/constants.hpp"
 #include "dilatant/common/counter_rng.hpp"
-#include "dilatant/analysis/lucy_kernel.hpp"
 
 namespace dilatant::analysis {
 namespace {

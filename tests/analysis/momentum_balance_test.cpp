@@ -1,11 +1,20 @@
 // A static column under gravity whose contact forces carry the weight exactly: the
 // coarse-grained stress satisfies the momentum balance d sigma_ab/dr_b = rho g_a
 // (compression positive) at every point away from the floor (MercuryCG self-test).
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <initializer_list>
+#include <vector>
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
 #include "dilatant/analysis/derived_fields.hpp"
+#include "dilatant/analysis/point_fields.hpp"
+#include "dilatant/io/frame.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "synthetic_frames.hpp"
 
 namespace dilatant::analysis::test {

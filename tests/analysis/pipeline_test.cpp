@@ -1,15 +1,25 @@
 // End to end: frame files of synthetic lattice shear cells with known phi, P, tau and
 // gdot -> profiles, fits and output files.
-#include <gtest/gtest.h>
-
-#include <nlohmann/json.hpp>
-
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "dilatant/analysis/analysis_config.hpp"
 #include "dilatant/analysis/fits.hpp"
 #include "dilatant/analysis/pipeline.hpp"
+#include "dilatant/analysis/profile.hpp"
 #include "lattice_shear_cell.hpp"
+#include "synthetic_frames.hpp"
 
 namespace dilatant::analysis::test {
 namespace {

@@ -1,7 +1,7 @@
 // The layered probe range: a cutoff too wide for the cell is refused with the options
 // that fix it named.
 #include <gtest/gtest.h>
-
+#include <optional>
 #include <stdexcept>
 #include <string>
 

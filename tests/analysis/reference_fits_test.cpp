@@ -1,8 +1,8 @@
 // --reference-fits reads any valid JSON layout of the constants: dilatant-analyze's own
 // fits.json, the campaign's constants.json, a flat object; errors name file and key.
-#include <gtest/gtest.h>
-
+#include <exception>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <string>
 
 #include "dilatant/analysis/pipeline.hpp"

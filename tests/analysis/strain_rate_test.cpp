@@ -1,11 +1,18 @@
 // A prescribed simple shear u_x = gdot z on a lattice gives |gdot| = gdot, and the
 // mass balance d rho/dt + div j = 0 holds for moving particles (MercuryCG self-test).
+#include <Eigen/Core>
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <initializer_list>
+#include <memory>
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
-#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/analysis/derived_fields.hpp"
+#include "dilatant/analysis/point_fields.hpp"
+#include "dilatant/common/counter_rng.hpp"
+#include "dilatant/io/frame.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "synthetic_frames.hpp"
 
 namespace dilatant::analysis::test {

@@ -1,12 +1,20 @@
 // An isotropically compressed periodic box: the coarse-grained pressure averaged over
 // the box equals the virial pressure sum_c f.r / (3V), because every contact's psi
 // integrates to 1 over space. The box is short enough that periodic images matter.
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <vector>
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
-#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/analysis/derived_fields.hpp"
+#include "dilatant/analysis/periodic_box.hpp"
+#include "dilatant/analysis/point_fields.hpp"
+#include "dilatant/common/counter_rng.hpp"
+#include "dilatant/io/frame.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "synthetic_frames.hpp"
 
 namespace dilatant::analysis::test {

@@ -1,11 +1,20 @@
 // A uniform random pack: the coarse-grained volume fraction is unbiased, sum_i V_i
 // integrates W to 1, so E[phi] = N V_p / V_box exactly; its scatter is known too.
+#include <Eigen/Core>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <vector>
 
-#include "dilatant/common/constants.hpp"
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
+#include "dilatant/analysis/lucy_kernel.hpp"
+#include "dilatant/analysis/point_fields.hpp"
+#include "dilatant/common/constants.hpp"
 #include "dilatant/common/counter_rng.hpp"
+#include "dilatant/io/frame.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "synthetic_frames.hpp"
 
 namespace dilatant::analysis::test {

@@ -3,20 +3,30 @@
 // particle's old and new rows (adopt_same_indices: a rebuild where every particle kept
 // its index). The two must give the same bytes in every per-slot array, shear
 // histories, law constants and touch flags included, in both history modes.
-#include <gtest/gtest.h>
-
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <string>
 #include <vector>
 
+#include "dilatant/common/error.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
 #include "dilatant/engine/binary_stream.hpp"
 #include "dilatant/engine/cell_grid.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/force_settings.hpp"
 #include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/pair_contacts.hpp"
+#include "dilatant/engine/particle_rows.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/scheduler.hpp"
+#include "dilatant/kernels/contact_settings.hpp"
+#include "dilatant/kernels/material.hpp"
+#include "dilatant/kernels/pair_kernel.hpp"
 #include "physics_support.hpp"
 
 namespace {

@@ -3,21 +3,27 @@
 // non-finite radius are errors, not crashes or absurd allocations; a checkpoint with
 // flipped bytes, cut short or with an absurd array size is refused before anything
 // is allocated, and a valid one loads to the same state.
-#include <gtest/gtest.h>
-
-#include <unistd.h>
-
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <gtest/gtest.h>
+#include <initializer_list>
 #include <limits>
+#include <sstream>
 #include <string>
+#include <unistd.h>
+#include <utility>
 #include <vector>
 
+#include "dilatant/common/vec3.hpp"
 #include "dilatant/engine/binary_stream.hpp"
+#include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/error.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "physics_support.hpp"
 
 namespace {

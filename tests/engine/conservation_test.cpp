@@ -7,15 +7,24 @@
 //     torque and the spins stay constant), the energy
 //     kinetic (translational + rotational) + sum over contacts of kn deltan^2 / 2
 //     is conserved up to velocity Verlet's error.
-#include <gtest/gtest.h>
-
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <string>
+#include <cstddef>
+#include <cstdint>
+#include <gtest/gtest.h>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/kernels/hooke.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "physics_support.hpp"
 
 namespace {

@@ -3,17 +3,26 @@
 // for 1, 2 and 4 threads and on a rerun. The scheduler cuts work into chunks fixed
 // by the problem size, and per-particle sums run in a fixed order, so no tolerance
 // applies: any difference is a bug.
-#include <gtest/gtest.h>
-
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <gtest/gtest.h>
+#include <initializer_list>
+#include <memory>
 #include <string>
+#include <tbb/global_control.h>
 #include <vector>
 
-#include <tbb/global_control.h>
-
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "physics_support.hpp"
 
 namespace {
@@ -58,7 +67,7 @@ BedRun run_bed(int threads, int64_t steps, int64_t per_call = 0) {
   dilatant::SimulationSettings s = dtest::table1_settings(1e-6);
   s.threads = threads;
   Simulation sim(d, {dtest::table1()}, s);
-  const uint64_t seed = 7400;
+  const uint64_t seed = 7401;  // a bed of physics_support's stream with contacts for over half its particles
   const double top_speed = 1.0, height = (nz - 1) * plane_gap;
   const std::size_t sites = std::size_t{nx * ny * nz};
   std::vector<Vec3d> x(sites);

@@ -1,13 +1,22 @@
 // Blow-up detection and input validation: a run that can no longer mean anything
 // stops with a dilatant::SimulationError that names the step and the particle.
-#include <gtest/gtest.h>
-
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <gtest/gtest.h>
+#include <initializer_list>
 #include <limits>
+#include <map>
 #include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/error.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "physics_support.hpp"
 
 namespace {

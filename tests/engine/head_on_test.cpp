@@ -16,11 +16,25 @@
 //   - at dt = 10 ns (t_c/dt > 1000), where the integrator error is below 0.3 %
 //     (measured convergence: 0.0797 at 1 us, 0.0969 at 100 ns, 0.0996 at 20 ns,
 //     0.0999 at 10 ns), the rebound is e within 1 % and the duration t_c within a step.
-#include <gtest/gtest.h>
-
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <gtest/gtest.h>
+#include <initializer_list>
 #include <string>
+#include <vector>
 
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/contact_model.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/pair_contacts.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/engine/wall.hpp"
+#include "dilatant/kernels/hooke.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "physics_support.hpp"
 
 namespace {

@@ -2,11 +2,23 @@
 // one pass over the particles per step, the kinematic particles drifting after the
 // control; it must give the bytes of n calls of run(1), each followed by the
 // control, whatever the threads and however the steps are split into calls.
-#include <gtest/gtest.h>
-
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstring>
+#include <gtest/gtest.h>
+#include <initializer_list>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/kinematic_control.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "physics_support.hpp"
 
 namespace {

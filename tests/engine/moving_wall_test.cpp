@@ -1,9 +1,19 @@
 // A plane that translates (Wall::translates) moves its geometry, not only the
 // velocity its contacts see: it must strike a resting sphere and send it off at
 // (1 + e) times its own speed, as a wall of infinite mass does.
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <memory>
+#include <string>
+#include <vector>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/simulation.hpp"
+#include "dilatant/engine/wall.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "physics_support.hpp"
 
 namespace {

@@ -4,19 +4,27 @@
 // SIMD batch at a time over runs of x-adjacent cells, with masks for the run's end,
 // for i < j and for kinematic pairs; a brute-force O(N^2) check catches a pair any of
 // them drops or adds.
-#include <gtest/gtest.h>
-
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <gtest/gtest.h>
+#include <memory>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
 #include "dilatant/engine/cell_grid.hpp"
+#include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/scheduler.hpp"
+#include "dilatant/kernels/pair_kernel.hpp"
 
 namespace {
 

@@ -2,14 +2,24 @@
 // Coulomb limit, against a plane wall and between two particles, in the sticking
 // and the sliding regime; and the tangential history carried bit for bit across a
 // forced neighbour rebuild and a reorder.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <gtest/gtest.h>
+#include <initializer_list>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/pair_contacts.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/engine/wall.hpp"
+#include "dilatant/kernels/contact_settings.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "physics_support.hpp"
 
 namespace {

@@ -21,7 +21,6 @@ namespace {
 
 using dilatant::Group;
 using dilatant::pi;
-using dilatant::pi;
 using dilatant::Simulation;
 using dilatant::Vec3d;
 

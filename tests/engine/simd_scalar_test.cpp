@@ -13,17 +13,28 @@
 //     reworked, the Simulation one is stable.)
 // Signed zeros count: memcmp, not ==. This caught xsimd 8.1's AVX-512 unary minus
 // (0 - x) differing from the scalar -x on +0.
-#include <gtest/gtest.h>
-
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <gtest/gtest.h>
+#include <initializer_list>
 #include <string>
 #include <type_traits>
 #include <vector>
+#include <xsimd/xsimd.hpp>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/contact_model.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
 #include "dilatant/kernels/contact_response.hpp"
+#include "dilatant/kernels/contact_settings.hpp"
 #include "dilatant/kernels/hertz.hpp"
 #include "dilatant/kernels/hooke.hpp"
+#include "dilatant/kernels/law_constants.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "dilatant/kernels/simd.hpp"
 #include "physics_support.hpp"
 

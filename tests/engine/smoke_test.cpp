@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
+#include <memory>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/simulation.hpp"
+#include "dilatant/kernels/material.hpp"
 
 TEST(Smoke, TwoParticlesRun) {
   dilatant::Domain d;

@@ -1,16 +1,22 @@
 // Damaged files: incomplete frames are skipped; missing or malformed data raise
 // IoError naming the file and the dataset.
+#include <cstdint>
+#include <fstream>
+#include <functional>
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <initializer_list>
 #include <signal.h>
+#include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
-#include <fstream>
-
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_reader.hpp"
 #include "dilatant/io/frame_writer.hpp"
 #include "dilatant/io/io_error.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "io_test_support.hpp"
 
 namespace dilatant::io::test {

@@ -1,13 +1,17 @@
 // Writing then reading gives back exactly what was written, in step order.
-#include <gtest/gtest.h>
-
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_reader.hpp"
 #include "dilatant/io/frame_writer.hpp"
 #include "dilatant/io/io_error.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "io_test_support.hpp"
 
 namespace dilatant::io::test {

@@ -3,16 +3,17 @@
 // refuses one. The refusal must come before HDF5 writes anything of that frame, so
 // the parent reads back every frame the child stored, and a writer reopened for
 // appending (a resume) continues the file.
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <string>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
-#include <csignal>
-#include <cstdio>
-#include <string>
-
-#include <gtest/gtest.h>
-
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_reader.hpp"
 #include "dilatant/io/frame_writer.hpp"
 #include "dilatant/io/io_error.hpp"

@@ -1,11 +1,13 @@
 // Files must be readable by other tools: h5py (Debian's /usr/bin/python3) opens one
 // and checks shapes, values, units and string attributes.
-#include <gtest/gtest.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
+#include <string>
+#include <vector>
 
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_writer.hpp"
 #include "io_test_support.hpp"
 

@@ -1,9 +1,12 @@
 // The datasets a frame carries for ParaView: contact lines between the particles'
 // rows (a point at i for a pair across a periodic boundary) and the normal force.
+#include <array>
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <vector>
 
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/io_error.hpp"
-#include "io_test_support.hpp"
 #include "viewer_datasets.hpp"
 
 namespace dilatant::io::test {

@@ -1,17 +1,28 @@
 // Side by side with LIGGGHTS 3.8: the golden runs in tests/data/liggghts (made with
 // Debian's liggghts, see the README there) restarted in dilatant from the same
 // state, with the same model, walls, gravity, timestep, skin and history rule.
-#include <gtest/gtest.h>
-
-#include <cstdio>
-
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
-#include <sstream>
+#include <gtest/gtest.h>
 #include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/contact_model.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/simulation.hpp"
+#include "dilatant/engine/wall.hpp"
+#include "dilatant/kernels/contact_settings.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 
 namespace {

@@ -2,17 +2,28 @@
 // executables reusing a bed from the cache or from --bed, refusing one prepared with
 // other keys, and stopping a settling that exceeds its limit.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-
 #include <gtest/gtest.h>
+#include <initializer_list>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/error.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_reader.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "dilatant/scenarios/bed_file.hpp"
+#include "dilatant/scenarios/scenario.hpp"
 #include "dilatant/scenarios/sheared_bed.hpp"
 #include "scenario_test_support.hpp"
 

@@ -1,16 +1,22 @@
 // Config: every rejection names the source, the key, the value and what is allowed;
 // the resolved TOML reads back to the same configuration.
 #include <cmath>
+#include <cstdint>
+#include <gtest/gtest.h>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
-#include "dilatant/scenarios/box.hpp"
+#include "dilatant/common/vec3.hpp"
 #include "dilatant/config/config.hpp"
+#include "dilatant/engine/contact_model.hpp"
+#include "dilatant/kernels/contact_settings.hpp"
+#include "dilatant/kernels/material.hpp"
+#include "dilatant/scenarios/box.hpp"
 #include "dilatant/scenarios/hopper.hpp"
 #include "dilatant/scenarios/particle_wall_cell.hpp"
 #include "dilatant/scenarios/run_parameters.hpp"
+#include "dilatant/scenarios/scenario.hpp"
 
 namespace dilatant {
 namespace {

@@ -3,10 +3,12 @@
 // executables ignore SIGXFSZ). The run must exit 1 naming the frame file, keep every
 // earlier frame readable, and --resume must continue from the last checkpoint to the
 // bytes of an uninterrupted run.
-#include <string>
-
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <string>
+#include <vector>
 
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_reader.hpp"
 #include "scenario_test_support.hpp"
 

@@ -1,14 +1,20 @@
 // Each executable end to end on a tiny case: it runs, writes frames the analysis
 // reads, and its geometry behaves (wall pressure, hopper count, dump round trip).
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_reader.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "scenario_test_support.hpp"
 
 namespace dilatant::test {

@@ -1,14 +1,20 @@
 // LIGGGHTS data files (atom_style granular): read exactly, errors name file and line,
 // the repository's LIGGGHTS check inputs parse, and dilatant-box starts from one.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <string>
-
 #include <gtest/gtest.h>
+#include <iterator>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/error.hpp"
+#include "dilatant/engine/particle_store.hpp"
 #include "dilatant/scenarios/lammps_data.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 #include "scenario_test_support.hpp"

@@ -1,14 +1,25 @@
 // The LIGGGHTS round trip: dilatant's export and dilatant-to-liggghts keep ids (from 1),
 // types and densities, and LIGGGHTS 3.8 reads the data file back to the same values.
-#include <gtest/gtest.h>
-
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
+#include <initializer_list>
 #include <map>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <vector>
 
 #include "dilatant/common/constants.hpp"
+#include "dilatant/common/error.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
 #include "dilatant/scenarios/lammps_data.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 #include "scenario_test_support.hpp"

@@ -1,11 +1,12 @@
 // Malformed and hostile input (issue 15): every case exits 1 with a message naming
 // the file (and line or key), the value and what is allowed; none crashes, none
 // allocates absurd memory, none is silently accepted or misreported.
+#include <cstddef>
+#include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <initializer_list>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "scenario_test_support.hpp"
 

@@ -1,12 +1,17 @@
 // Checkpoint and restart: N steps + resume to 2N gives the same frame datasets and
 // time series as 2N steps in one go; an interrupted run (SIGTERM) resumes exactly;
 // an earlier run is never overwritten unless asked.
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
-#include <string>
-
 #include <gtest/gtest.h>
+#include <initializer_list>
+#include <string>
+#include <vector>
 
+#include "dilatant/io/frame.hpp"
 #include "dilatant/io/frame_reader.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "scenario_test_support.hpp"
 
 namespace dilatant::test {

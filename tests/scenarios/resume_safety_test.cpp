@@ -4,11 +4,12 @@
 // before some crashed and others continued with wrong state. A signal during settling
 // stops at once.
 #include <chrono>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
 #include <gtest/gtest.h>
+#include <initializer_list>
+#include <string>
 
 #include "scenario_test_support.hpp"
 

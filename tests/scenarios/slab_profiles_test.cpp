@@ -1,10 +1,14 @@
 // The series' per-slab profiles (slab_profiles.hpp): exact sphere-slab volumes, and phi
 // and velocity of a lattice whose answer is known.
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <cstdint>
+#include <gtest/gtest.h>
+#include <string>
+#include <vector>
 
 #include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/particle_store.hpp"
 #include "dilatant/scenarios/slab_profiles.hpp"
 
 namespace dilatant {

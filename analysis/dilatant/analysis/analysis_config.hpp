@@ -1,9 +1,9 @@
 #pragma once
-// Everything `dilatant-analyze` can be told (docs/analysis.md lists it with the
-// defaults); analysis_keys.hpp reads it from the TOML file, --set and the flags.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dilatant/analysis/coarse_grainer.hpp"

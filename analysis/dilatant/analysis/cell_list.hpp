@@ -4,6 +4,7 @@
 // order, so the visiting order -- and every sum built from it -- is deterministic.
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

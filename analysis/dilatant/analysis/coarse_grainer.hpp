@@ -1,5 +1,6 @@
 #pragma once
 // Evaluates the linear coarse-grained fields of one frame at probe points.
+#include <Eigen/Core>
 #include <vector>
 
 #include "dilatant/analysis/cell_list.hpp"

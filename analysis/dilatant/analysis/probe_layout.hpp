@@ -2,8 +2,10 @@
 // Where the fields are measured (docs/study.md "Measurement"): probe points grouped into
 // positions; each position's value is the average over its points.
 #include <Eigen/Core>
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dilatant/analysis/periodic_box.hpp"

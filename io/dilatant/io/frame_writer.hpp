@@ -2,6 +2,7 @@
 // Writes a frame file (docs/frame-format.md): metadata once, then one group per
 // frame, flushed after each so a killed run leaves every completed frame readable.
 // An XDMF sidecar (same stem, .xmf) is rewritten after each frame for ParaView.
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -43,6 +44,7 @@ class FrameWriter {
 
  private:
   struct Impl;
+
   std::unique_ptr<Impl> impl_;
 };
 

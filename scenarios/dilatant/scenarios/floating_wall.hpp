@@ -1,8 +1,4 @@
 #pragma once
-// The parts of the particle-wall cells (particle_wall_cell.hpp) that hold their physics:
-// the split of the frozen particles into the two walls, the sums over a wall's
-// particles, the floating top wall's control law and the wall stresses a series row
-// averages.
 #include <cstddef>
 #include <cstdint>
 #include <utility>

@@ -1,6 +1,7 @@
 #pragma once
 // LIGGGHTS/LAMMPS `dump custom` text files: the exchange format for running one
 // state in both codes. Columns are found by name from the `ITEM: ATOMS` header.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <istream>

@@ -1,10 +1,6 @@
 #pragma once
-// Progress on stderr. Progress: a long run's simulated time, steps/s, particle-steps/s,
-// ETA (silent when stderr is not a terminal or when asked to be).
-// PreparationProgress: a bed's preparation phase by phase (docs/scenarios.md
-// "Preparation"): the phase, its simulated time against its limit, the rms speed against
-// the speed at which the bed counts as settled, and an ETA from the rms speed's decay.
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "dilatant/engine/simulation.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/wall.hpp"
 
 namespace dilatant {
 

@@ -1,12 +1,5 @@
 #pragma once
-// The command line and run loop every scenario executable shares:
-//   dilatant-<geometry> [--config FILE] [--set key=value]... [--out DIR] [--threads N]
-//       [--seed N] [--duration SECONDS | --steps N] [--frame-every SECONDS]
-//       [--quiet] [--resume] [--overwrite] [--print-config]
-// Output directory: config.toml (resolved), frames.h5 + frames.xmf, series.csv,
-// checkpoint.latest with its checkpoint-STEP.{engine,state}.
 #include <string>
-
 #include "dilatant/scenarios/scenario.hpp"
 
 namespace dilatant {
