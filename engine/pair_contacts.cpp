@@ -20,7 +20,7 @@ CarriedHistories PairContacts::touching_histories(const NeighborList& nl, const 
       const auto a = static_cast<std::size_t>(nl.i()[k]), b = static_cast<std::size_t>(nl.j()[k]);
       CarriedHistory h{p.id[a], p.id[b], shear(k), shear_j(k), {}};
       for (int q = 0; q < max_pair_constants; ++q) {
-        const AlignedVector<double>& c = constants_[static_cast<std::size_t>(q)];
+        const UninitializedVector<double>& c = constants_[static_cast<std::size_t>(q)];
         h.constants[q] = c.empty() ? 0.0 : c[k];  // a law uses the first constant_count
       }
       out.push_back(h);
@@ -114,12 +114,12 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
                                       const ForceSettings& s, Scheduler& sched) {
   // The previous slots' state, merged from and then released (kept, it would double
   // the per-slot state between rebuilds).
-  AlignedVector<double> old_constants[max_pair_constants];
+  UninitializedVector<double> old_constants[max_pair_constants];
   for (int c = 0; c < max_pair_constants; ++c) old_constants[c].swap(constants_[c]);
-  AlignedVector<double> old_shear_x, old_shear_y, old_shear_z, old_shear_jx, old_shear_jy, old_shear_jz;
+  UninitializedVector<double> old_shear_x, old_shear_y, old_shear_z, old_shear_jx, old_shear_jy, old_shear_jz;
   old_shear_x.swap(shear_x_), old_shear_y.swap(shear_y_), old_shear_z.swap(shear_z_);
   old_shear_jx.swap(shear_jx_), old_shear_jy.swap(shear_jy_), old_shear_jz.swap(shear_jz_);
-  AlignedVector<uint8_t> old_flag;
+  UninitializedVector<uint8_t> old_flag;
   old_flag.swap(flag_);
   const int constant_count = size_state(nl.pair_count(), s);
   const PairParticleView pv = particle_view(p, rows);
@@ -152,7 +152,7 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
 void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const ParticleRows& rows,
                          const MinimumImage& box,
                          const ForceSettings& s, const CarriedHistories& carried,
-                         const std::vector<int64_t>& index_of_id, Scheduler& sched) {
+                         const IdIndex& index_of_id, Scheduler& sched) {
   const std::size_t n = nl.pair_count();
   const int constant_count = size_state(n, s);
   sched.for_chunks(n, slot_chunk, [&](std::size_t begin, std::size_t end) {
@@ -170,8 +170,8 @@ void PairContacts::adopt(const NeighborList& nl, const ParticleStore& p, const P
   const bool only_overlapping = s.contact.history == HistoryMode::keep_until_rebuild;
   sched.for_chunks(carried.size(), 1, [&](std::size_t part, std::size_t) {
     for (const CarriedHistory& h : carried[part]) {
-      const auto a = static_cast<int32_t>(index_of_id[static_cast<std::size_t>(h.id_i)]);
-      const auto b = static_cast<int32_t>(index_of_id[static_cast<std::size_t>(h.id_j)]);
+      const auto a = static_cast<int32_t>(index_of_id.find(h.id_i));
+      const auto b = static_cast<int32_t>(index_of_id.find(h.id_j));
       // The pair may now be stored the other way round: then i's side is the old j
       // side (for a pair within the box, -shear: the sign flips with i and j).
       const bool same_order = a < b;

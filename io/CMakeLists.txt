@@ -5,6 +5,8 @@ add_library(dilatant_io STATIC
   frame_index.cpp
   viewer_datasets.cpp
   space_reservation.cpp
+  write_failure.cpp
+  frame_rebuild.cpp
   xdmf_sidecar.cpp
   frame_writer.cpp
   frame_reader.cpp)
