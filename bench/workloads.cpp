@@ -1,17 +1,23 @@
 #include "workloads.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/error.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/wall.hpp"
+#include "dilatant/kernels/material.hpp"
 #include "dilatant/scenarios/box.hpp"
 #include "dilatant/scenarios/hopper.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
-#include "dilatant/scenarios/packing.hpp"
 #include "dilatant/scenarios/particle_wall_cell.hpp"
 
 #ifndef DILATANT_BENCH_CACHE_DIR
@@ -174,7 +180,7 @@ void prepare_box(Workload& w, int threads) {
       w.cache_path = path;
       box_setup_from(w, f);
       return;
-    } catch (const SimulationError& e) {
+    } catch (const Error& e) {
       std::fprintf(stderr, "dilatant bench: box_planar: cannot use %s (%s)\n", path.c_str(), e.what());
     }
   }
@@ -226,7 +232,7 @@ bool read_cache(Workload& w, const Recipe& r) {
     w.origin = "dilatant";
     w.cache_path = dump;
     return true;
-  } catch (const SimulationError& e) {
+  } catch (const Error& e) {
     std::fprintf(stderr, "dilatant bench: %s: cannot use the cache (%s): preparing again\n", w.name.c_str(),
                  e.what());
     return false;

@@ -1,17 +1,21 @@
 // libFuzzer target: dilatant-analyze's options, read as the program reads them
-// (analysis/app/analyze_options.hpp). The input is a TOML file (given as --config),
+// (analysis/analyze_options.hpp). The input is a TOML file (given as --config),
 // then a line "%%", then command-line arguments, one per line. Errors the program
-// reports (CLI::Error from the parser, std::invalid_argument from the options) are
-// fine; any other exception, a crash or a sanitizer report is a bug.
+// reports (CLI::Error from the parser, dilatant::InputError -- ConfigError -- from the
+// keys, std::invalid_argument from validate()) are fine; any other exception, a crash
+// or a sanitizer report is a bug.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "analyze_options.hpp"
+#include "dilatant/common/error.hpp"
 
 namespace {
 
@@ -47,6 +51,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     app.parse(static_cast<int>(argv.size()), argv.data());
     options.resolve();
   } catch (const CLI::Error&) {
+  } catch (const dilatant::InputError&) {
   } catch (const std::invalid_argument&) {
   }
   return 0;

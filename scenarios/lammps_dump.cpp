@@ -1,37 +1,29 @@
 #include "dilatant/scenarios/lammps_dump.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
+#include <iterator>
 #include <map>
+#include <memory>
 #include <sstream>
+#include <utility>
 
-#include "dilatant/engine/error.hpp"
+#include "dilatant/common/error.hpp"
+#include "dilatant/common/text_number.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
 
 namespace dilatant {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what) {
-  throw SimulationError(path + ":" + std::to_string(line) + ": " + what);
-}
-
-double number(const std::string& path, std::size_t line, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) {
-      if (!std::isfinite(v)) fail(path, line, "'" + text + "' is not a finite number");
-      return v;
-    }
-  } catch (const std::out_of_range&) {
-    fail(path, line, "'" + text + "' is not a finite number");
-  } catch (const std::invalid_argument&) {
-  }
-  fail(path, line, "'" + text + "' is not a number");
-}
+using text::fail;
+using text::number;
 
 // A whole number in [lo, hi], written as an integer or as a float with no fraction
 // (LAMMPS writes ids and types as integers; a converted file may say 1.0).
@@ -63,7 +55,7 @@ int64_t atom_id(const std::string& path, std::size_t line, const std::string& te
 
 DumpFrame read_dump(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw SimulationError(path + ": cannot open dump file");
+  if (!in) throw InputError(path + ": cannot open dump file");
   return read_dump(in, path);
 }
 
@@ -142,15 +134,15 @@ DumpFrame read_dump(std::istream& in, const std::string& path) {
       break;
     }
   }
-  if (!have_atoms) throw SimulationError(path + ": no 'ITEM: ATOMS' section found");
-  if (frame.particles.empty()) throw SimulationError(path + ": no atoms (ITEM: NUMBER OF ATOMS missing before ITEM: ATOMS)");
+  if (!have_atoms) throw InputError(path + ": no 'ITEM: ATOMS' section found");
+  if (frame.particles.empty()) throw InputError(path + ": no atoms (ITEM: NUMBER OF ATOMS missing before ITEM: ATOMS)");
   return frame;
 }
 
 void write_dump(const std::string& path, const DumpFrame& frame) {
   const std::string tmp = path + ".tmp";
   FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw SimulationError(path + ": cannot write dump file");
+  if (!f) throw IoError(path + ": cannot write dump file");
   std::vector<const DumpParticle*> order;
   for (const DumpParticle& p : frame.particles) order.push_back(&p);
   std::sort(order.begin(), order.end(), [](auto a, auto b) { return a->particle.id < b->particle.id; });
@@ -170,7 +162,7 @@ void write_dump(const std::string& path, const DumpFrame& frame) {
   // Written to a temporary name and renamed, so a killed run never leaves half a file.
   if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());  // no stray half file beside the target
-    throw SimulationError(path + ": writing the dump file failed");
+    throw IoError(path + ": writing the dump file failed");
   }
 }
 

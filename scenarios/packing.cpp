@@ -1,14 +1,27 @@
 #include "dilatant/scenarios/packing.hpp"
 
-#include "dilatant/scenarios/stop_request.hpp"
-
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <sstream>
+#include <string>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
-#include "dilatant/engine/error.hpp"
-#include "dilatant/scenarios/counter_rng.hpp"
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/counter_rng.hpp"
+#include "dilatant/common/error.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/simulation.hpp"
+#include "dilatant/scenarios/stop_request.hpp"
 
 namespace dilatant {
 
@@ -179,7 +192,6 @@ void set_compaction_velocities(std::vector<ParticleInit>& particles, double dura
 }
 
 double solid_volume(const std::vector<ParticleInit>& particles) {
-  const double pi = 3.14159265358979323846;
   double v = 0;
   for (const ParticleInit& p : particles) v += 4.0 / 3.0 * pi * p.radius * p.radius * p.radius;
   return v;

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "dilatant/common/constants.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/particle_store.hpp"
 
 namespace dilatant {
-
-namespace {
-constexpr double pi = 3.14159265358979323846;
-}
 
 std::vector<std::string> slab_columns(std::size_t slabs, int velocity_axis) {
   std::vector<std::string> out;

@@ -1,10 +1,19 @@
 // The parallel evaluation gives bitwise the same fields for 1 and 2 threads.
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <memory>
+#include <string>
 #include <tbb/task_arena.h>
+#include <vector>
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
-#include "dilatant/analysis/counter_rng.hpp"
+#include "dilatant/analysis/point_fields.hpp"
+#include "dilatant/common/counter_rng.hpp"
+#include "dilatant/io/frame.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "synthetic_frames.hpp"
 
 namespace dilatant::analysis::test {
@@ -13,7 +22,7 @@ namespace {
 TEST(Determinism, ThreadCountDoesNotChangeResults) {
   const double length = 9.6e-3;
   const io::Domain domain = box_domain(length, length, length, {1, 1, 0});
-  const CounterRng rng(3);
+  const CounterStreams rng(3);
   io::Frame f;
   for (std::uint64_t i = 0; i < 4000; ++i) {
     add_particle(f, {length * rng.uniform(i, 0), length * rng.uniform(i, 1), length * rng.uniform(i, 2)},

@@ -1,7 +1,8 @@
-// dilatant-analyze's options (analysis/app/analyze_options.hpp), in process: flags over
-// the TOML file, and every bad value refused with std::invalid_argument naming the
-// option (flag, or file and key), the value and what is allowed (issue 15: a word in
-// --z-range said only "stod", a TOML value of the wrong type was silently the default).
+// dilatant-analyze's options (analysis/analyze_options.hpp), in process: flags over
+// --set over the TOML file, and every bad value refused with a ConfigError (or
+// validate()'s std::invalid_argument) naming the source (flag, --set or file), the key,
+// the value and what is allowed (issue 15: a word in --z-range said only "stod", a
+// TOML value of the wrong type was silently the default).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "analyze_options.hpp"
+#include "dilatant/common/error.hpp"
 
 namespace dilatant::analysis::test {
 namespace {
@@ -36,10 +38,12 @@ class AnalyzeOptionsTest : public ::testing::Test {
     app.parse(static_cast<int>(argv.size()), argv.data());
     return options.resolve();
   }
-  // The message of the std::invalid_argument they give ("" if none).
+  // The message of the error they give ("" if none).
   std::string error_of(std::vector<std::string> args, const std::string& toml = "") {
     try {
       resolve(std::move(args), toml);
+    } catch (const InputError& e) {
+      return e.what();
     } catch (const std::invalid_argument& e) {
       return e.what();
     }
@@ -72,24 +76,39 @@ TEST_F(AnalyzeOptionsTest, ZRangeThatIsNotTwoFiniteNumbers) {
 
 TEST_F(AnalyzeOptionsTest, TomlValuesOfTheWrongTypeAreNamed) {
   EXPECT_EQ(error_of({}, "[analysis]\ncutoff_diameters = \"3\"\n"),
-            "config " + toml_path + ": [analysis] cutoff_diameters = '3': must be a number");
+            toml_path + ": key 'analysis.cutoff_diameters' = '3': expected a number");
   EXPECT_EQ(error_of({}, "[analysis]\nthreads = 10000000000\n"),
-            "config " + toml_path + ": [analysis] threads = 10000000000: must be an integer from -2147483648 to 2147483647");
+            toml_path + ": key 'analysis.threads' = 10000000000: worker threads (0: all cores) must be an integer from 0 "
+                        "to 1024");
   EXPECT_EQ(error_of({}, "[layered]\npositions = -1\n"),
-            "config " + toml_path + ": [layered] positions = -1: must be a non-negative integer");
-  EXPECT_EQ(error_of({}, "analysis = 3\n"), "config " + toml_path + ": 'analysis' must be a table ([analysis])");
+            toml_path + ": key 'layered.positions' = -1: probe positions along z must be an integer from 1 to 100000");
+  EXPECT_EQ(error_of({}, "analysis = 3\n"), toml_path + ": 'analysis' must be a table ([analysis])");
 }
 
 TEST_F(AnalyzeOptionsTest, UnknownKeysNameTheFileAndTheKnownOnes) {
   EXPECT_EQ(error_of({}, "[fit]\nbootstraps = 3\n"),
-            "config " + toml_path + ": unknown key 'bootstraps' in [fit] (known: I_max, I_min, bootstrap, reference, seed)");
+            toml_path + ": unknown key 'fit.bootstraps' (known keys here: fit.I_max, fit.I_min, fit.bootstrap, "
+                        "fit.reference, fit.seed)");
 }
 
 TEST_F(AnalyzeOptionsTest, CountsBeyondTheirRange) {
-  EXPECT_EQ(error_of({"--positions", "100000000"}), "--positions ([layered] positions) = 100000000: allowed 1 to 100000");
+  EXPECT_EQ(error_of({"--positions", "100000000"}),
+            "--positions: key 'layered.positions' = 100000000: probe positions along z must be an integer from 1 to "
+            "100000");
   EXPECT_EQ(error_of({}, "[fit]\nbootstrap = 4000000000\n"),
-            "--bootstrap ([fit] bootstrap) = 4000000000: allowed 0 to 1000000");
-  EXPECT_EQ(error_of({}, "[layered]\npoints_x = 0\n"), "[layered] points_x = 0: allowed 1 to 1000");
+            toml_path + ": key 'fit.bootstrap' = 4000000000: bootstrap replicates must be an integer from 0 to 1000000");
+  EXPECT_EQ(error_of({}, "[layered]\npoints_x = 0\n"),
+            toml_path + ": key 'layered.points_x' = 0: probe points per position along x must be an integer from 1 to "
+                        "1000");
+}
+
+TEST_F(AnalyzeOptionsTest, SetBetweenTheFileAndTheFlags) {
+  const AnalysisConfig c = resolve({"--set", "fit.seed=9", "--set", "layered.points_x=4", "--bootstrap", "30"},
+                                   "[fit]\nbootstrap = 20\nseed = 7\n");
+  EXPECT_EQ(c.bootstrap.seed, 9u);
+  EXPECT_EQ(c.layered.points_x, 4);
+  EXPECT_EQ(c.bootstrap.replicates, 30u);
+  EXPECT_EQ(error_of({"--set", "fit.seed=-1"}).rfind("--set: key 'fit.seed' = -1: ", 0), 0u);
 }
 
 }  // namespace

@@ -1,11 +1,18 @@
 // A prescribed simple shear u_x = gdot z on a lattice gives |gdot| = gdot, and the
 // mass balance d rho/dt + div j = 0 holds for moving particles (MercuryCG self-test).
+#include <Eigen/Core>
+#include <cstdint>
 #include <gtest/gtest.h>
+#include <initializer_list>
+#include <memory>
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
-#include "dilatant/analysis/counter_rng.hpp"
 #include "dilatant/analysis/derived_fields.hpp"
+#include "dilatant/analysis/point_fields.hpp"
+#include "dilatant/common/counter_rng.hpp"
+#include "dilatant/io/frame.hpp"
+#include "dilatant/io/run_metadata.hpp"
 #include "synthetic_frames.hpp"
 
 namespace dilatant::analysis::test {
@@ -54,7 +61,7 @@ TEST(StrainRate, MassBalanceOfMovingParticles) {
   // in the rho difference ~eps rho/dt ~ 1e-6 of rho/c.
   const double c = 2.4e-3, length = 12e-3, dt = 1e-7;
   const io::Domain domain = box_domain(length, length, length, {1, 1, 1});
-  const CounterRng rng(5);
+  const CounterStreams rng(5);
   io::Frame frames[3];
   for (std::uint64_t i = 0; i < 3000; ++i) {
     const Eigen::Vector3d x(length * rng.uniform(i, 0), length * rng.uniform(i, 1), length * rng.uniform(i, 2));

@@ -1,15 +1,19 @@
 // The series' per-slab profiles (slab_profiles.hpp): exact sphere-slab volumes, and phi
 // and velocity of a lattice whose answer is known.
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <cstdint>
+#include <gtest/gtest.h>
+#include <string>
+#include <vector>
 
+#include "dilatant/common/constants.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/particle_store.hpp"
 #include "dilatant/scenarios/slab_profiles.hpp"
 
 namespace dilatant {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 
 TEST(SlabProfiles, SphereSlabVolumesAddUpToTheSphere) {
   const double r = 0.4e-3, sphere = 4.0 / 3.0 * pi * r * r * r;

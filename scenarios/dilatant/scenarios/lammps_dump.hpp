@@ -1,10 +1,10 @@
 #pragma once
 // LIGGGHTS/LAMMPS `dump custom` text files: the exchange format for running one
 // state in both codes. Columns are found by name from the `ITEM: ATOMS` header.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <istream>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -31,7 +31,7 @@ struct DumpFrame {
   std::vector<DumpParticle> particles;
 };
 
-/// Reads the first frame of a dump file. Throws SimulationError naming the file and
+/// Reads the first frame of a dump file. Throws InputError naming the file and
 /// line on anything it cannot understand (required: id, x y z and radius or diameter).
 DumpFrame read_dump(const std::string& path);
 /// The same from a stream; `path` names it in messages.

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "dilatant/engine/simulation.hpp"
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/wall.hpp"
 
 namespace dilatant {
 
@@ -35,7 +37,7 @@ class RunState {
   std::vector<Wall> walls() const;
 
   /// Atomic: writes path.tmp and renames it; the last line is a checksum of the
-  /// others. Throws SimulationError.
+  /// others. Throws InputError (IoError when writing fails).
   void save(const std::string& path) const;
   static RunState load(const std::string& path);
   /// The text of a state file; `path` names it in messages.
