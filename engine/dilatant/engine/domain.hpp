@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "dilatant/common/vec3.hpp"
-#include "dilatant/kernels/pair_kernel.hpp"  // MinimumImage
+#include "dilatant/kernels/minimum_image.hpp"
 
 namespace dilatant {
 

@@ -30,6 +30,7 @@
 
 #include "dilatant/kernels/contact_response.hpp"
 #include "dilatant/kernels/law_constants.hpp"
+#include "dilatant/kernels/minimum_image.hpp"
 #include "dilatant/kernels/simd.hpp"
 
 namespace dilatant {
@@ -45,13 +46,6 @@ struct PairParticleView {
   const double* position_rows;  // x, y, z, radius per particle
   const double* motion_rows;    // vx, vy, vz, wx, wy, wz and two unused per particle
   static constexpr std::size_t position_stride = 4, motion_stride = 8;
-};
-
-/// Periodic box lengths and their inverses; inverse 0 on a bounded axis turns the
-/// minimum-image shift off without a branch.
-struct MinimumImage {
-  double length[3];
-  double inverse[3];
 };
 
 /// Per-slot state of the pair list: law constants and tangential history.
