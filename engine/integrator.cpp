@@ -58,13 +58,12 @@ DisplacementBound drift_range(ParticleStore& p, double dt, std::size_t begin, st
   v2max_b.store_aligned(lanes[0]);
   xmax_b.store_aligned(lanes[1]);
   for (int a = 0; a < 3; ++a) vmin_b[a].store_aligned(lanes[2 + a]), vmax_b[a].store_aligned(lanes[5 + a]);
-  double v2max = 0, xmax = 0, vmin[3] = {0, 0, 0}, vmax[3] = {0, 0, 0};
-  bool any = false, not_finite = simd::any(not_finite_b);
-  if (n > begin) {
-    any = true;
-    for (int a = 0; a < 3; ++a) vmin[a] = lanes[2 + a][0], vmax[a] = lanes[5 + a][0];
-  }
-  for (std::size_t l = 0; l < w && n > begin; ++l) {
+  // The lanes start at 0 and at -+big: folding them in is right even when the block
+  // had no whole batch (a block is never empty).
+  double v2max = 0, xmax = 0, vmin[3], vmax[3];
+  bool not_finite = simd::any(not_finite_b);
+  for (int a = 0; a < 3; ++a) vmin[a] = lanes[2 + a][0], vmax[a] = lanes[5 + a][0];
+  for (std::size_t l = 0; l < w; ++l) {
     v2max = std::max(v2max, lanes[0][l]), xmax = std::max(xmax, lanes[1][l]);
     for (int a = 0; a < 3; ++a) vmin[a] = std::min(vmin[a], lanes[2 + a][l]), vmax[a] = std::max(vmax[a], lanes[5 + a][l]);
   }
@@ -73,11 +72,7 @@ DisplacementBound drift_range(ParticleStore& p, double dt, std::size_t begin, st
     not_finite |= !(v2 <= std::numeric_limits<double>::max());
     v2max = std::max(v2max, v2);
     xmax = std::max(xmax, std::max(std::fabs(x[n]), std::max(std::fabs(y[n]), std::fabs(z[n]))));
-    for (int a = 0; a < 3; ++a) {
-      vmin[a] = any ? std::min(vmin[a], v[a][n]) : v[a][n];
-      vmax[a] = any ? std::max(vmax[a], v[a][n]) : v[a][n];
-    }
-    any = true;
+    for (int a = 0; a < 3; ++a) vmin[a] = std::min(vmin[a], v[a][n]), vmax[a] = std::max(vmax[a], v[a][n]);
   }
   DisplacementBound b{};
   if (not_finite) {

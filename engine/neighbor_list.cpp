@@ -249,22 +249,21 @@ bool NeighborList::needs_rebuild(const ParticleStore& p, Scheduler& s) {
       block_bound_[k] = {{m.lo[0], m.lo[1], m.lo[2]}, {m.hi[0], m.hi[1], m.hi[2]}, std::sqrt(m.length_sq) * (1 + 1e-12)};
     }
   });
-  Displacements all{{0, 0, 0}, {0, 0, 0}, 0};
+  return beyond_skin(measured);
+}
+
+bool NeighborList::beyond_skin(const ParticleStore& p) const {
+  if (x0_.size() != p.size()) return true;
+  return beyond_skin({measure(p, 0, p.size())});
+}
+
+bool NeighborList::beyond_skin(const std::vector<Displacements>& measured) const {
+  Displacements all{{0, 0, 0}, {0, 0, 0}, 0};  // 0 is in every range (condition (b))
   for (const Displacements& m : measured) {
     if (m.length_sq != m.length_sq) return true;
     for (int a = 0; a < 3; ++a) all.lo[a] = std::min(all.lo[a], m.lo[a]), all.hi[a] = std::max(all.hi[a], m.hi[a]);
     all.length_sq = std::max(all.length_sq, m.length_sq);
   }
-  return both_fail(all, 0);
-}
-
-bool NeighborList::beyond_skin(const ParticleStore& p) const {
-  if (x0_.size() != p.size()) return true;
-  Displacements all{{0, 0, 0}, {0, 0, 0}, 0};
-  const Displacements m = measure(p, 0, p.size());
-  if (m.length_sq != m.length_sq) return true;
-  for (int a = 0; a < 3; ++a) all.lo[a] = std::min(all.lo[a], m.lo[a]), all.hi[a] = std::max(all.hi[a], m.hi[a]);
-  all.length_sq = m.length_sq;
   return both_fail(all, 0);
 }
 

@@ -109,6 +109,8 @@ class NeighborList {
   Displacements measure(const ParticleStore& p, std::size_t begin, std::size_t end) const;
   /// Conditions (a) and (b) both fail for these displacements (NaN: they fail).
   bool both_fail(const Displacements& d, double margin) const;
+  /// The same for blocks measured apart, joined (0 included in every range).
+  bool beyond_skin(const std::vector<Displacements>& measured) const;
 
   AlignedVector<int32_t> i_, j_;      // per slot
   std::vector<int64_t> row_start_;    // per particle + 1
