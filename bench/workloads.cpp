@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <initializer_list>
 
+#include <unistd.h>
+
 #include "dilatant/common/vec3.hpp"
 #include "dilatant/engine/domain.hpp"
 #include "dilatant/engine/error.hpp"
@@ -19,6 +21,7 @@
 #include "dilatant/scenarios/hopper.hpp"
 #include "dilatant/scenarios/lammps_dump.hpp"
 #include "dilatant/scenarios/particle_wall_cell.hpp"
+#include "dilatant/scenarios/progress.hpp"
 
 #ifndef DILATANT_BENCH_CACHE_DIR
 #define DILATANT_BENCH_CACHE_DIR "bench-cache"
@@ -244,10 +247,15 @@ void prepare_scenario(Workload& w, const Recipe& r, int threads) {
                w.name.c_str(), workload_cache_dir().c_str(), r.estimate);
   std::fprintf(stderr, "dilatant bench: %s: building the scenario's initial state (insertion, settling%s)...\n",
                w.name.c_str(), w.name == "chute" ? ", the chute's preparation" : "");
-  const auto t0 = std::chrono::steady_clock::now();
+  // The executables' progress report (a line every 10 s into a log): the hopper's
+  // fill takes minutes.
+  PreparationProgress progress(::isatty(STDERR_FILENO) ? PreparationProgress::Mode::terminal
+                                                       : PreparationProgress::Mode::log,
+                               w.name);
+  w.scenario->set_preparation_report([&progress](const SettleStatus& st) { progress(st); });
   w.setup = w.scenario->build(w.config, w.run);
-  std::fprintf(stderr, "dilatant bench: %s: built in %.0f s\n", w.name.c_str(),
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  w.scenario->set_preparation_report({});
+  progress.finish("initial state built");
   auto sim = simulation_of(w, w.setup.gravity, threads);
   sim->setup();
   w.scenario->start(*sim, w.config);
