@@ -390,17 +390,21 @@ int Run::execute() {
   const bool show = !options_.quiet && ::isatty(STDERR_FILENO);
   Progress progress(show, sim_->step(), params_.end_step, params_.settings.timestep, sim_->particles().size());
   auto next_multiple = [](int64_t step, int64_t every) { return (step / every + 1) * every; };
-  while (sim_->step() < params_.end_step) {
+  // A stop request is acted on within about a second of wall time (at 2e7
+  // particle-steps/s), not at the next frame, which may be hours away: the run stops
+  // between two steps with a checkpoint there, from which --resume continues to the
+  // same bytes (a run split into calls of any length is the same run).
+  const int64_t poll_steps =
+      std::max<int64_t>(1, static_cast<int64_t>(2e7 / static_cast<double>(std::max<std::size_t>(1, sim_->particles().size()))));
+  while (sim_->step() < params_.end_step && stop_signal_number() == 0) {
     const int64_t step = sim_->step();
-    // A stop request is acted on at the next frame (or the end): frame, checkpoint, exit.
     const int64_t target = std::min({next_multiple(step, params_.series_steps),
-                                     next_multiple(step, params_.frame_steps), params_.end_step});
+                                     next_multiple(step, params_.frame_steps), params_.end_step, step + poll_steps});
     advance(target - step);
     if (sim_->step() % params_.series_steps == 0) write_series_row();
     if (sim_->step() % params_.frame_steps == 0) {
       write_frame();
-      if (frames_written_ % params_.checkpoint_every == 0 || stop_signal_number() != 0) checkpoint();
-      if (stop_signal_number() != 0) break;
+      if (frames_written_ % params_.checkpoint_every == 0) checkpoint();
     }
     progress.update(sim_->step());
   }
@@ -437,7 +441,17 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
   app.add_option("--threads", o.threads, "worker threads (run.threads)");
   app.add_option("--seed", o.seed, "random seed (run.seed)");
   auto* duration = app.add_option("--duration", o.duration, "simulated time to run in total [s] (run.duration)");
-  app.add_option("--steps", o.steps, "steps to run in total (run.steps)")->excludes(duration);
+  // --steps 0 would be run.steps = 0, which means "from run.duration" (25 s of the
+  // study by default): refused rather than run for hours.
+  app.add_option("--steps", o.steps, "steps to run in total, at least 1 (run.steps)")
+      ->excludes(duration)
+      ->check(CLI::Validator(
+          [](const std::string& v) {
+            return v.find_first_not_of(" 0") == std::string::npos
+                       ? std::string("0 steps: give at least 1 (--duration for simulated time)")
+                       : std::string();
+          },
+          "", "at least 1"));
   app.add_option("--frame-every", o.frame_every, "simulated time between frames [s] (run.frame_every)");
   app.add_flag("--quiet", o.quiet, "no progress or summary output");
   auto* resume = app.add_flag("--resume", o.resume, "continue the run in --out from its last checkpoint");

@@ -176,6 +176,16 @@ TEST(MalformedInput, ConfigValuesMisreportedBefore) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out/frames.h5"));
 }
 
+// run.steps = 0 in a config means "from run.duration"; on the command line a 0 would
+// silently run the default 25 s, so it is refused there.
+TEST(MalformedInput, ZeroStepsOnTheCommandLine) {
+  ScratchDir dir;
+  const Result r = run(dir, "dilatant-box", "--out " + (dir / "out") + " --quiet --steps 0");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--steps: 0 steps: give at least 1"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/frames.h5"));
+}
+
 TEST(MalformedInput, ExportIntoAMissingDirectoryFailsBeforeTheRun) {
   ScratchDir dir;
   const Result r = run(dir, "dilatant-box",

@@ -90,29 +90,56 @@ TEST(Restart, HopperFramesAfterTheCheckpointAreRewrittenExactly) {
   EXPECT_EQ(read_text(dir / "a/series.csv"), read_text(dir / "b/series.csv"));
 }
 
-TEST(Restart, SigtermWritesTheFrameAndACheckpointThenResumesExactly) {
+// SIGTERM once the run is under way (5 rows of series.csv, step 5000 of 40000),
+// keyed to its progress, not to a wall-clock delay, which a fast or a loaded machine
+// turns into a signal after the end or during the packing. The run in `out` exits
+// 143 with a checkpoint between two steps; returns what it printed.
+Result stopped_by_sigterm(const ScratchDir& dir, const std::string& out, const std::string& args) {
+  const std::string series = out + "/series.csv";
+  return run_command(dir, "sh -c 'DILATANT_CACHE_DIR=" + (dir / "cache") + " " + program_path("dilatant-shear-cell") +
+                              " --out " + out + args + " & pid=$!; while kill -0 $pid 2>/dev/null && [ $(cat " +
+                              series + " 2>/dev/null | wc -l) -lt 6 ]; do sleep 0.02; done; kill -TERM $pid; wait $pid'");
+}
+
+TEST(Restart, SigtermWritesACheckpointThenResumesExactly) {
   ScratchDir dir;
   const std::string args = " " + std::string(small_cell("shear_cell")) + " --frame-every 0.002 --steps 40000";
   ASSERT_EQ(run(dir, "dilatant-shear-cell", "--out " + (dir / "a") + args).exit_code, 0);
-  // SIGTERM once the run is under way (5 rows of series.csv, step 5000 of 40000):
-  // keyed to its progress, not to a wall-clock delay, which a fast or a loaded
-  // machine turns into a signal after the end or during the packing.
-  const std::string series = dir / "b/series.csv";
-  const Result stopped = run_command(
-      dir, "sh -c 'DILATANT_CACHE_DIR=" + (dir / "cache") + " " + program_path("dilatant-shear-cell") + " --out " + (dir / "b") + args +
-               " & pid=$!; while kill -0 $pid 2>/dev/null && [ $(cat " + series +
-               " 2>/dev/null | wc -l) -lt 6 ]; do sleep 0.02; done; kill -TERM $pid; wait $pid'");
+  const Result stopped = stopped_by_sigterm(dir, dir / "b", args);
   ASSERT_EQ(stopped.exit_code, 143) << stopped.err;
   EXPECT_NE(stopped.err.find("continue with --resume"), std::string::npos) << stopped.err;
   {  // closed before the resume: HDF5 would share this open file with later readers
     const io::FrameReader partial(dir / "b/frames.h5");
     ASSERT_FALSE(partial.steps().empty());
-    EXPECT_LT(partial.steps().back(), 40000);
-    EXPECT_EQ(std::stoll(read_text(dir / "b/checkpoint.latest")), partial.steps().back());
+    const long long checkpointed = std::stoll(read_text(dir / "b/checkpoint.latest"));
+    EXPECT_GE(checkpointed, partial.steps().back());  // at the stop, between frames or at one
+    EXPECT_LT(checkpointed, 40000);
   }
   const Result r = run(dir, "dilatant-shear-cell", "--out " + (dir / "b") + " --resume --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_frames(dir / "a/frames.h5", dir / "b/frames.h5");
+  EXPECT_EQ(read_text(dir / "a/series.csv"), read_text(dir / "b/series.csv"));
+}
+
+// With frames far apart (here only the first and the last), a stop does not wait for
+// the next frame: it is acted on within about a second, between two frames.
+TEST(Restart, SigtermDoesNotWaitForTheNextFrame) {
+  ScratchDir dir;
+  const std::string args = " " + std::string(small_cell("shear_cell")) + " --frame-every 0.04 --steps 40000";
+  ASSERT_EQ(run(dir, "dilatant-shear-cell", "--out " + (dir / "a") + args).exit_code, 0);
+  const Result stopped = stopped_by_sigterm(dir, dir / "b", args);
+  ASSERT_EQ(stopped.exit_code, 143) << stopped.err;
+  {
+    const io::FrameReader partial(dir / "b/frames.h5");
+    ASSERT_EQ(partial.steps().size(), 1u);  // the initial frame only
+    const long long checkpointed = std::stoll(read_text(dir / "b/checkpoint.latest"));
+    EXPECT_GT(checkpointed, 0);
+    EXPECT_LT(checkpointed, 40000);
+  }
+  const Result r = run(dir, "dilatant-shear-cell", "--out " + (dir / "b") + " --resume --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_frames(dir / "a/frames.h5", dir / "b/frames.h5");
+  EXPECT_EQ(read_text(dir / "a/series.csv"), read_text(dir / "b/series.csv"));
 }
 
 TEST(Restart, EarlierOutputIsNeverOverwrittenUnlessAsked) {
