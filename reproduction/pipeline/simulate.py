@@ -4,6 +4,7 @@ from its checkpoint and stoppable at a wall-clock deadline.
 State lives in the results directory (store.py), the executable's outputs in the work
 directory; a fresh clone continues from the stored checkpoint."""
 
+import math
 import os
 import shutil
 import signal
@@ -34,7 +35,7 @@ class Deadline:
 
 
 # Set by the SIGTERM/SIGINT handler of the command line (campaign.py): a scheduler's
-# time limit (Slurm sends SIGTERM) stops the run at its next frame like the deadline.
+# time limit (Slurm sends SIGTERM) stops the run within a second, like the deadline.
 STOP_REQUESTED = [False]
 
 
@@ -55,8 +56,8 @@ class Run:
 
     # --- the executable -----------------------------------------------------------
     def exe(self, args):
-        """One invocation; SIGTERM at the deadline (the runner checkpoints at its next
-        frame). Returns wall seconds."""
+        """One invocation; SIGTERM at the deadline (the runner stops within about a
+        second with a checkpoint, between frames if need be). Returns wall seconds."""
         cmd = self.base + args
         t = time.time()
         with open(self.logfile, "a") as lf:
@@ -73,11 +74,11 @@ class Run:
                     # Not in the first 2 s: the executable installs its handler once started.
                     if self.deadline.passed() and not self.stopped and time.time() - t > 2.0:
                         self.stopped = True
-                        self.log("%s: deadline, stopping at the next frame" % self.run["name"])
+                        self.log("%s: deadline, stopping (checkpoint at the current step)" % self.run["name"])
                         p.send_signal(signal.SIGTERM)
         # A scheduler's SIGTERM may reach the executable and this driver at once.
         self.stopped = self.stopped or STOP_REQUESTED[0]
-        # Stopped: 130/143 from the runner's own handler (checkpointed at a frame), -15
+        # Stopped: 130/143 from the runner's own handler (checkpointed where it stopped), -15
         # when the signal came before the runner installed it (no checkpoint yet).
         if rc != 0 and not (self.stopped and rc in (130, 143, -signal.SIGTERM)):
             raise RunFailed("%s exited with %d (see %s)" % (cmd[0], rc, self.logfile))
@@ -133,7 +134,9 @@ class Run:
     def spinup(self, st):
         ph = self.ph
         while st["phase"] == "spinup" and not self.stopped and not self.deadline.passed():
-            t_next = round(st["t"] + ph.chunk, 9)
+            # The next chunk's end on the grid of chunks: a stop may have left the run
+            # between two (the runner checkpoints where it stopped).
+            t_next = round((math.floor(st["t"] / ph.chunk + 1e-6) + 1) * ph.chunk, 9)
             resume = os.path.exists(os.path.join(self.work, "checkpoint.latest"))
             args = ["--resume"] if resume else ["--overwrite"] + self.sets()
             args += ["--duration", fmt(t_next), "--frame-every", fmt(ph.chunk), "--set", "run.checkpoint_every=1"]
