@@ -106,6 +106,13 @@ DILATANT_KERNEL PairGeometry<T> pair_geometry(const PairParticleView& p, const M
 }
 
 namespace detail {
+// Slots (find_touching) or contacts (touching_pair_forces) ahead of the one being
+// evaluated whose j rows are prefetched: a memory latency's worth of work and more,
+// few enough that the lines are still in L1 when used. Measured on the 53,125-particle
+// hopper, 1 thread (bench/results/2026-12-19-prefetch-amd-epyc-zen5.md): 32, 64, 128 all gain
+// 15-20 %, 32 at least as much as the others; the 7400 beds, in cache, are unchanged.
+inline constexpr std::size_t prefetch_distance = 32;
+
 // Byte l of the result is bit l of b: eight 0/1 flags from a mask, without branches.
 struct ByteTable {
   uint64_t bytes[256];
@@ -165,6 +172,8 @@ inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& 
   if constexpr (UseSimd) {
     static_assert(8 % simd::width == 0, "groups of eight slots are whole batches");
     for (; k + 8 <= end; k += 8) {
+      if (k + detail::prefetch_distance + 8 <= end)
+        simd::prefetch_rows<PairParticleView::position_stride>(p.position_rows, lj + k + detail::prefetch_distance, 8);
       unsigned now = 0;
       std::size_t geometry_end = n;
       for (std::size_t b = 0; b < 8; b += simd::width)
@@ -348,6 +357,8 @@ inline int64_t touching_pair_forces(const ContactSettings& s, const PairParticle
       using B = simd::Batch;
       constexpr std::size_t w = simd::width;
       for (; c + 2 * w <= end; c += 2 * w) {
+        if (c + detail::prefetch_distance + 2 * w <= count)
+          simd::prefetch_rows<PairParticleView::motion_stride>(p.motion_rows, t.j + c + detail::prefetch_distance, 2 * w);
         const ContactBatch<B> a = evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history, max_overlap);
         const ContactBatch<B> b = evaluate_contacts<Law, B>(s, p, st, t, c + w, dt, update_history, max_overlap);
         commit_contacts(st, t, c, a, block, c - first, update_history);

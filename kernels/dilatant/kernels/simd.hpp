@@ -259,6 +259,15 @@ inline unsigned compress_store8(int32_t* out, const int32_t* in, unsigned mask) 
 #endif
 }
 
+/// Asks for the cache lines of rows index[0..n) ahead of their use (a hint: no
+/// fault, no effect on results). The pair loops gather rows of particles j that jump
+/// around the store, which the hardware prefetchers cannot follow; in a system
+/// larger than the last-level cache each such gather otherwise waits for memory.
+template <std::size_t Stride>
+DILATANT_KERNEL void prefetch_rows(const double* rows, const int32_t* index, std::size_t n) {
+  for (std::size_t l = 0; l < n; ++l) __builtin_prefetch(rows + Stride * static_cast<std::size_t>(index[l]));
+}
+
 /// Name of the instruction set the kernels were compiled for (recorded in outputs).
 inline const char* arch_name() { return xsimd::default_arch::name(); }
 
