@@ -113,6 +113,20 @@ namespace detail {
 // 15-20 %, 32 at least as much as the others; the 7400 beds, in cache, are unchanged.
 inline constexpr std::size_t prefetch_distance = 32;
 
+// The per-slot state (law constants, history) of contacts slot[0..n), which are
+// ascending: the lines of the first and the last slot cover them when the contacts
+// are dense, as they are (about half the slots touch). The gathers by slot do not
+// start the hardware prefetchers.
+template <class Law>
+DILATANT_KERNEL void prefetch_slot_state(const PairStateView& st, const int32_t* slot, std::size_t n) {
+  for (const int32_t k : {slot[0], slot[n - 1]}) {
+    for (int q = 0; q < Law::constant_count; ++q) __builtin_prefetch(st.constants[q] + k);
+    __builtin_prefetch(st.shear_x + k, 1);
+    __builtin_prefetch(st.shear_y + k, 1);
+    __builtin_prefetch(st.shear_z + k, 1);
+  }
+}
+
 // Byte l of the result is bit l of b: eight 0/1 flags from a mask, without branches.
 struct ByteTable {
   uint64_t bytes[256];
@@ -357,8 +371,10 @@ inline int64_t touching_pair_forces(const ContactSettings& s, const PairParticle
       using B = simd::Batch;
       constexpr std::size_t w = simd::width;
       for (; c + 2 * w <= end; c += 2 * w) {
-        if (c + detail::prefetch_distance + 2 * w <= count)
+        if (c + detail::prefetch_distance + 2 * w <= count) {
           simd::prefetch_rows<PairParticleView::motion_stride>(p.motion_rows, t.j + c + detail::prefetch_distance, 2 * w);
+          detail::prefetch_slot_state<Law>(st, t.slot + c + detail::prefetch_distance, 2 * w);
+        }
         const ContactBatch<B> a = evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history, max_overlap);
         const ContactBatch<B> b = evaluate_contacts<Law, B>(s, p, st, t, c + w, dt, update_history, max_overlap);
         commit_contacts(st, t, c, a, block, c - first, update_history);
