@@ -211,7 +211,7 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
 
   with_contact_law(s.model, [&](auto law) {
     using Law = decltype(law);
-    sched.for_chunks(tasks, 1, [&](std::size_t task, std::size_t) {
+    sched.for_tasks(tasks, [&](std::size_t task) {
       const std::size_t pa = plan.task_begin(task), pb = plan.task_end(task);
       const std::size_t sa = nl.row_begin(pa), sb = nl.row_begin(pb);
       thread_local TaskScratch w;

@@ -48,10 +48,34 @@ class Scheduler {
     });
   }
 
+  /// Calls body(t) for the force tasks t in [0, n), each thread taking the tasks it
+  /// took at the previous call with the same n where it can (TBB's affinity
+  /// partitioner): a task's particles were integrated by the thread that summed their
+  /// forces, so their lines are still in that core's caches, not the other's.
+  template <class Body>
+  void for_tasks(std::size_t n, const Body& body) {
+    if (n == 0) return;
+    if (n == 1 || threads_ == 1) {
+      for (std::size_t t = 0; t < n; ++t) body(t);
+      return;
+    }
+    arena_.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, n, 1),
+          [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t t = r.begin(); t != r.end(); ++t) body(t);
+          },
+          *task_affinity_);
+    });
+  }
+
  private:
   int threads_;
   std::unique_ptr<tbb::global_control> more_workers_;
   tbb::task_arena arena_;  // initialised in the constructor, after the cap is lifted
+  // Which thread ran which task at the last for_tasks (held by pointer: TBB's
+  // partitioners cannot move, and a Simulation can).
+  std::unique_ptr<tbb::affinity_partitioner> task_affinity_ = std::make_unique<tbb::affinity_partitioner>();
 };
 
 }  // namespace dilatant
