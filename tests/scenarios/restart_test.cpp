@@ -101,45 +101,41 @@ Result stopped_by_sigterm(const ScratchDir& dir, const std::string& out, const s
                               series + " 2>/dev/null | wc -l) -lt 6 ]; do sleep 0.02; done; kill -TERM $pid; wait $pid'");
 }
 
-TEST(Restart, SigtermWritesACheckpointThenResumesExactly) {
-  ScratchDir dir;
-  const std::string args = " " + std::string(small_cell("shear_cell")) + " --frame-every 0.002 --steps 40000";
-  ASSERT_EQ(run(dir, "dilatant-shear-cell", "--out " + (dir / "a") + args).exit_code, 0);
+// A 40000-step run in a, the same run in b stopped by SIGTERM (exit 143 with a
+// checkpoint at or after its last frame), then b resumed: the frames and series of
+// a. Returns how many frames b had when it stopped.
+std::size_t frames_before_stop_then_resume(const ScratchDir& dir, const std::string& frame_every) {
+  const std::string args = " " + std::string(small_cell("shear_cell")) + " --frame-every " + frame_every + " --steps 40000";
+  EXPECT_EQ(run(dir, "dilatant-shear-cell", "--out " + (dir / "a") + args).exit_code, 0);
   const Result stopped = stopped_by_sigterm(dir, dir / "b", args);
-  ASSERT_EQ(stopped.exit_code, 143) << stopped.err;
+  EXPECT_EQ(stopped.exit_code, 143) << stopped.err;
   EXPECT_NE(stopped.err.find("continue with --resume"), std::string::npos) << stopped.err;
+  std::size_t frames = 0;
   {  // closed before the resume: HDF5 would share this open file with later readers
     const io::FrameReader partial(dir / "b/frames.h5");
-    ASSERT_FALSE(partial.steps().empty());
+    frames = partial.steps().size();
     const long long checkpointed = std::stoll(read_text(dir / "b/checkpoint.latest"));
-    EXPECT_GE(checkpointed, partial.steps().back());  // at the stop, between frames or at one
+    if (frames > 0) EXPECT_GE(checkpointed, partial.steps().back());  // at the stop, between frames or at one
+    EXPECT_GT(checkpointed, 0);
     EXPECT_LT(checkpointed, 40000);
   }
   const Result r = run(dir, "dilatant-shear-cell", "--out " + (dir / "b") + " --resume --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   expect_same_frames(dir / "a/frames.h5", dir / "b/frames.h5");
   EXPECT_EQ(read_text(dir / "a/series.csv"), read_text(dir / "b/series.csv"));
+  return frames;
+}
+
+TEST(Restart, SigtermWritesACheckpointThenResumesExactly) {
+  ScratchDir dir;
+  EXPECT_GE(frames_before_stop_then_resume(dir, "0.002"), 1u);
 }
 
 // With frames far apart (here only the first and the last), a stop does not wait for
 // the next frame: it is acted on within about a second, between two frames.
 TEST(Restart, SigtermDoesNotWaitForTheNextFrame) {
   ScratchDir dir;
-  const std::string args = " " + std::string(small_cell("shear_cell")) + " --frame-every 0.04 --steps 40000";
-  ASSERT_EQ(run(dir, "dilatant-shear-cell", "--out " + (dir / "a") + args).exit_code, 0);
-  const Result stopped = stopped_by_sigterm(dir, dir / "b", args);
-  ASSERT_EQ(stopped.exit_code, 143) << stopped.err;
-  {
-    const io::FrameReader partial(dir / "b/frames.h5");
-    ASSERT_EQ(partial.steps().size(), 1u);  // the initial frame only
-    const long long checkpointed = std::stoll(read_text(dir / "b/checkpoint.latest"));
-    EXPECT_GT(checkpointed, 0);
-    EXPECT_LT(checkpointed, 40000);
-  }
-  const Result r = run(dir, "dilatant-shear-cell", "--out " + (dir / "b") + " --resume --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  expect_same_frames(dir / "a/frames.h5", dir / "b/frames.h5");
-  EXPECT_EQ(read_text(dir / "a/series.csv"), read_text(dir / "b/series.csv"));
+  EXPECT_EQ(frames_before_stop_then_resume(dir, "0.04"), 1u);  // the initial frame only
 }
 
 TEST(Restart, EarlierOutputIsNeverOverwrittenUnlessAsked) {

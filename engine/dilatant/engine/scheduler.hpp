@@ -32,20 +32,9 @@ class Scheduler {
   template <class Body>
   void for_chunks(std::size_t n, std::size_t chunk, const Body& body) {
     if (n == 0) return;
-    const std::size_t chunks = (n + chunk - 1) / chunk;
-    auto run_chunk = [&](std::size_t c) { body(c * chunk, std::min(n, (c + 1) * chunk)); };
-    if (chunks == 1 || threads_ == 1) {
-      for (std::size_t c = 0; c < chunks; ++c) run_chunk(c);
-      return;
-    }
-    arena_.execute([&] {
-      tbb::parallel_for(
-          tbb::blocked_range<std::size_t>(0, chunks, 1),
-          [&](const tbb::blocked_range<std::size_t>& r) {
-            for (std::size_t c = r.begin(); c != r.end(); ++c) run_chunk(c);
-          },
-          tbb::simple_partitioner());
-    });
+    tbb::simple_partitioner any_thread;
+    for_each_index((n + chunk - 1) / chunk, [&](std::size_t c) { body(c * chunk, std::min(n, (c + 1) * chunk)); },
+                   any_thread);
   }
 
   /// Calls body(t) for the force tasks t in [0, n), each thread taking the tasks it
@@ -54,22 +43,27 @@ class Scheduler {
   /// forces, so their lines are still in that core's caches, not the other's.
   template <class Body>
   void for_tasks(std::size_t n, const Body& body) {
-    if (n == 0) return;
-    if (n == 1 || threads_ == 1) {
-      for (std::size_t t = 0; t < n; ++t) body(t);
+    for_each_index(n, body, *task_affinity_);
+  }
+
+ private:
+  /// body(i) for i in [0, n), one index per TBB task, placed by `partitioner`.
+  template <class Body, class Partitioner>
+  void for_each_index(std::size_t n, const Body& body, Partitioner& partitioner) {
+    if (n <= 1 || threads_ == 1) {
+      for (std::size_t i = 0; i < n; ++i) body(i);
       return;
     }
     arena_.execute([&] {
       tbb::parallel_for(
           tbb::blocked_range<std::size_t>(0, n, 1),
           [&](const tbb::blocked_range<std::size_t>& r) {
-            for (std::size_t t = r.begin(); t != r.end(); ++t) body(t);
+            for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
           },
-          *task_affinity_);
+          partitioner);
     });
   }
 
- private:
   int threads_;
   std::unique_ptr<tbb::global_control> more_workers_;
   tbb::task_arena arena_;  // initialised in the constructor, after the cap is lifted
