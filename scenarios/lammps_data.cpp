@@ -5,7 +5,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
-#include <map>
+#include <unordered_map>
+#include <unordered_set>
 #include <memory>
 #include <sstream>
 #include <type_traits>
@@ -28,18 +29,20 @@ using text::integer;
 using text::number;
 
 // The whitespace-separated words of a line before any '#' (what `>>` into strings
-// splits, without a stream per line: 55 ms less of the 625 ms start of a run from a
-// 53,125-particle file).
-std::vector<std::string> tokens(const std::string& text) {
+// splits, without a stream per line), into `out`, whose strings are reused from line
+// to line: no allocation per word once they have grown (a 53,125-particle file has
+// 740,000 words).
+void split_words(const std::string& text, std::vector<std::string>& out) {
   const std::size_t end = std::min(text.size(), text.find('#'));
   const char* space = " \t\n\v\f\r";
-  std::vector<std::string> out;
-  for (std::size_t a = text.find_first_not_of(space); a < end;) {
+  std::size_t n = 0;
+  for (std::size_t a = text.find_first_not_of(space); a < end; ++n) {
     const std::size_t b = std::min(end, text.find_first_of(space, a));
-    out.emplace_back(text, a, b - a);
+    if (n == out.size()) out.emplace_back();
+    out[n].assign(text, a, b - a);
     a = b < end ? text.find_first_not_of(space, b) : end;
   }
-  return out;
+  out.resize(n);
 }
 
 std::string join(const std::vector<std::string>& t) {
@@ -66,28 +69,31 @@ DumpFrame read_data_file(std::istream& in, const std::string& path) {
   long long natoms = -1, ntypes = 1;
   bool bounds[3] = {false, false, false};
   bool have_atoms = false, have_velocities = false;
-  std::map<int64_t, std::size_t> index;  // id -> position in frame.particles
+  std::unordered_map<int64_t, std::size_t> index;  // id -> position in frame.particles
   struct Velocity {
     std::size_t line;
     Vec3d v, w;
   };
-  std::map<int64_t, Velocity> velocities;
+  std::vector<std::pair<int64_t, Velocity>> velocities;  // in file order
+  std::unordered_set<int64_t> velocity_ids;
 
   // The next non-blank line of a section; fails naming what is missing.
-  auto section_row = [&](const char* section, long long n, long long have) {
+  std::vector<std::string> row_words;  // a section line's words, reused
+  auto section_row = [&](const char* section, long long n, long long have) -> const std::vector<std::string>& {
     for (;;) {
       if (!std::getline(in, text))
         fail(path, line, std::string("file ends in the ") + section + " section after " + std::to_string(have) +
                              " of " + std::to_string(n) + " lines");
       ++line;
-      std::vector<std::string> t = tokens(text);
-      if (!t.empty()) return t;
+      split_words(text, row_words);
+      if (!row_words.empty()) return static_cast<const std::vector<std::string>&>(row_words);
     }
   };
 
   while (std::getline(in, text)) {
     ++line;
-    const std::vector<std::string> t = tokens(text);
+    std::vector<std::string> t;
+    split_words(text, t);
     if (t.empty()) continue;
     const std::string word = t[0];
     if (t.size() == 1 && (word == "Atoms" || word == "Velocities")) {
@@ -97,8 +103,13 @@ DumpFrame read_data_file(std::istream& in, const std::string& path) {
         for (int a = 0; a < 3; ++a)
           if (!bounds[a])
             fail(path, line, std::string("the header has no '") + "xyz"[a] + "lo " + "xyz"[a] + "hi' line");
+        // Room for the header's count, up to 65,536 (a header may claim 2^31 atoms
+        // in a file of three lines; beyond the cap the arrays grow as read).
+        const auto expected = static_cast<std::size_t>(std::min<long long>(natoms, 1 << 16));
+        index.reserve(expected);
+        frame.particles.reserve(expected);
         for (long long n = 0; n < natoms; ++n) {
-          const std::vector<std::string> r = section_row("Atoms", natoms, n);
+          const std::vector<std::string>& r = section_row("Atoms", natoms, n);
           if (r.size() != 7 && r.size() != 10)
             fail(path, line, "Atoms line has " + std::to_string(r.size()) +
                                  " values; atom_style granular needs 7 (id type diameter density x y z) or 10 "
@@ -129,7 +140,7 @@ DumpFrame read_data_file(std::istream& in, const std::string& path) {
       } else {
         if (have_velocities) fail(path, line, "a second 'Velocities' section");
         for (long long n = 0; n < natoms; ++n) {
-          const std::vector<std::string> r = section_row("Velocities", natoms, n);
+          const std::vector<std::string>& r = section_row("Velocities", natoms, n);
           if (r.size() != 7)
             fail(path, line, "Velocities line has " + std::to_string(r.size()) +
                                  " values; atom_style granular needs 7 (id vx vy vz omegax omegay omegaz)");
@@ -139,7 +150,8 @@ DumpFrame read_data_file(std::istream& in, const std::string& path) {
           v.v = {number(path, line, r[1], "vx"), number(path, line, r[2], "vy"), number(path, line, r[3], "vz")};
           v.w = {number(path, line, r[4], "omegax"), number(path, line, r[5], "omegay"),
                  number(path, line, r[6], "omegaz")};
-          if (!velocities.emplace(id, v).second) fail(path, line, "atom id " + r[0] + " appears twice in Velocities");
+          if (!velocity_ids.insert(id).second) fail(path, line, "atom id " + r[0] + " appears twice in Velocities");
+          velocities.emplace_back(id, v);
         }
         have_velocities = true;
       }
