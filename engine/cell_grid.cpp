@@ -32,8 +32,13 @@ void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell
       std::size_t c = 0;
       for (int a = 2; a >= 0; --a) {
         // Bounded axes clamp: a particle slightly outside still finds its neighbours.
-        int k = static_cast<int>(std::floor((coord[a][i] - lo[a]) / width[a]));
-        k = std::clamp(k, 0, dims_[a] - 1);
+        // Periodic axes wrap a particle that drifted beyond the box since it was last
+        // wrapped (a list built from such positions, as in tests, is still complete);
+        // the one at hi exactly (rounding) stays in the last cell, as when clamped.
+        const double t = (coord[a][i] - lo[a]) / width[a];
+        const int d = dims_[a];
+        int k = static_cast<int>(std::floor(t));
+        k = periodic_[a] && (t < 0 || t > d) ? ((k % d) + d) % d : std::clamp(k, 0, d - 1);
         c = c * static_cast<std::size_t>(dims_[a]) + static_cast<std::size_t>(k);
       }
       particle_cell_[i] = c;  // x fastest
