@@ -14,5 +14,5 @@ add_library(dilatant_engine STATIC
   wall_contacts.cpp)
 target_include_directories(dilatant_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(dilatant_engine PUBLIC dilatant_kernels TBB::tbb PRIVATE dilatant_warnings)
+target_link_libraries(dilatant_engine PUBLIC dilatant_common dilatant_kernels TBB::tbb PRIVATE dilatant_warnings)
 target_compile_definitions(dilatant_engine PUBLIC DILATANT_VERSION="${PROJECT_VERSION}")

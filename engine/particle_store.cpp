@@ -2,10 +2,11 @@
 
 #include <cmath>
 
+#include "dilatant/common/constants.hpp"
+
 namespace dilatant {
 
 void ParticleStore::add(const ParticleInit& p, double density) {
-  const double pi = 3.14159265358979323846;
   // LIGGGHTS's expression and order, so a state run in both codes has the same masses.
   const double m = p.mass > 0 ? p.mass : 4.0 * pi / 3.0 * p.radius * p.radius * p.radius * density;
   id.push_back(p.id);

@@ -6,6 +6,8 @@
 #include <tuple>
 #include <utility>
 
+#include "dilatant/common/constants.hpp"
+
 namespace dilatant {
 
 std::vector<Wall> triangle_mesh(const std::vector<std::array<Vec3d, 3>>& triangles, int mesh, int material,
@@ -36,7 +38,7 @@ std::vector<Wall> triangle_mesh(const std::vector<std::array<Vec3d, 3>>& triangl
       const int a = corner[t][static_cast<std::size_t>(k)], b = corner[t][static_cast<std::size_t>((k + 1) % 3)];
       edges[{std::min(a, b), std::max(a, b)}].push_back({t, k});
     }
-  const double cos_coplanar = std::cos(coplanar_degrees * 3.14159265358979323846 / 180.0);
+  const double cos_coplanar = std::cos(coplanar_degrees * pi / 180.0);
   std::vector<bool> vertex_has_feature_edge(vertex_id.size(), false);
   for (const auto& [key, users] : edges) {
     const bool flat = users.size() == 2 &&
