@@ -1,5 +1,6 @@
 #include "dilatant/engine/block_finisher.hpp"
 
+#include "dilatant/engine/aligned_vector.hpp"
 #include "dilatant/engine/integrator.hpp"
 
 namespace dilatant {

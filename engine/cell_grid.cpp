@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dilatant/engine/aligned_vector.hpp"
+
 namespace dilatant {
 
 void CellGrid::bin(const ParticleStore& p, const Domain& domain, double min_cell) {

@@ -1,10 +1,13 @@
 #include "dilatant/engine/neighbor_list.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
+#include "dilatant/engine/error.hpp"
+#include "dilatant/kernels/minimum_image.hpp"
 #include "dilatant/kernels/simd.hpp"
 
 namespace dilatant {

@@ -1,7 +1,12 @@
 #include "dilatant/engine/pair_contacts.hpp"
 
 #include <algorithm>
+#include <string>
 #include <type_traits>
+
+#include "dilatant/engine/contact_model.hpp"
+#include "dilatant/engine/error.hpp"
+#include "dilatant/kernels/pair_kernel.hpp"
 
 namespace dilatant {
 

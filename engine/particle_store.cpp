@@ -1,8 +1,10 @@
 #include "dilatant/engine/particle_store.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "dilatant/common/constants.hpp"
+#include "dilatant/engine/error.hpp"
 
 namespace dilatant {
 

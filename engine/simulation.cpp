@@ -1,16 +1,16 @@
 #include "dilatant/engine/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <sstream>
-#include <unordered_set>
+#include <utility>
 
 #include "dilatant/engine/error.hpp"
 #include "dilatant/engine/integrator.hpp"
-#include "dilatant/kernels/simd.hpp"
+#include "dilatant/kernels/contact_settings.hpp"
 
 namespace dilatant {
 

@@ -1,6 +1,8 @@
 #include "dilatant/engine/triangle_mesh.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <map>
 #include <stdexcept>
 #include <tuple>

@@ -1,6 +1,7 @@
 #include "dilatant/engine/wall_contacts.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -9,6 +10,7 @@
 #include "dilatant/engine/contact_model.hpp"
 #include "dilatant/engine/error.hpp"
 #include "dilatant/kernels/contact_response.hpp"
+#include "dilatant/kernels/law_constants.hpp"
 #include "dilatant/kernels/simd.hpp"
 
 namespace dilatant {

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "dilatant/common/vec3.hpp"
 #include "dilatant/engine/force_settings.hpp"
 #include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/neighbor_list.hpp"

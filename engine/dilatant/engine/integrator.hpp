@@ -4,6 +4,8 @@
 // vectorises; the callers run them one after another over L1-sized blocks.
 #include <cstddef>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
 #include "dilatant/engine/particle_store.hpp"
 
 namespace dilatant {

@@ -4,13 +4,14 @@
 // order: a particle's contacts as i in slot order, then its contacts as j in slot
 // order. That order depends on the list alone, so forces are the same bytes for
 // any thread count.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <vector>
 
+#include "dilatant/common/vec3.hpp"
 #include "dilatant/engine/aligned_vector.hpp"
-#include "dilatant/engine/contact_model.hpp"
-#include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/binary_stream.hpp"
 #include "dilatant/engine/force_settings.hpp"
 #include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/id_index.hpp"
@@ -18,8 +19,10 @@
 #include "dilatant/engine/particle_rows.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/scheduler.hpp"
+#include "dilatant/kernels/contact_settings.hpp"
+#include "dilatant/kernels/law_constants.hpp"
 #include "dilatant/kernels/material.hpp"
-#include "dilatant/kernels/pair_kernel.hpp"
+#include "dilatant/kernels/minimum_image.hpp"
 
 namespace dilatant {
 

@@ -5,25 +5,29 @@
 //   2. neighbour rebuild once the skin check fails (NeighborList: sort for locality, carry histories)
 //   3. forces: pairs, then gravity, then walls
 //   4. half kick
+#include <cstddef>
 #include <cstdint>
-#include <functional>
-#include <memory>
 #include <string>
 #include <vector>
 
+#include "dilatant/common/vec3.hpp"
+#include "dilatant/engine/aligned_vector.hpp"
+#include "dilatant/engine/binary_stream.hpp"
 #include "dilatant/engine/block_finisher.hpp"
 #include "dilatant/engine/cell_grid.hpp"
-#include "dilatant/engine/contact_model.hpp"
 #include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/id_index.hpp"
 #include "dilatant/engine/kinematic_control.hpp"
 #include "dilatant/engine/force_settings.hpp"
 #include "dilatant/engine/force_task_plan.hpp"
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/pair_contacts.hpp"
+#include "dilatant/engine/particle_rows.hpp"
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/scheduler.hpp"
 #include "dilatant/engine/wall.hpp"
 #include "dilatant/engine/wall_contacts.hpp"
+#include "dilatant/kernels/material.hpp"
 
 namespace dilatant {
 

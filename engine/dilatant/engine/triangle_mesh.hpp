@@ -10,6 +10,7 @@
 #include <array>
 #include <vector>
 
+#include "dilatant/common/vec3.hpp"
 #include "dilatant/engine/wall.hpp"
 
 namespace dilatant {

@@ -2,7 +2,6 @@
 // Rigid walls: infinite planes and bounded planar patches (triangles, rectangles).
 // A patch is contacted at its closest point, so its edges and corners act as
 // LIGGGHTS mesh walls do.
-#include <cstdint>
 #include <string>
 
 #include "dilatant/common/vec3.hpp"

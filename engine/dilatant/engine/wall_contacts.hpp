@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dilatant/common/vec3.hpp"
 #include "dilatant/engine/aligned_vector.hpp"
 #include "dilatant/engine/binary_stream.hpp"
 #include "dilatant/engine/cell_grid.hpp"
@@ -22,7 +23,6 @@
 #include "dilatant/engine/particle_store.hpp"
 #include "dilatant/engine/wall.hpp"
 #include "dilatant/kernels/material.hpp"
-#include "dilatant/kernels/pair_kernel.hpp"
 
 namespace dilatant {
 
