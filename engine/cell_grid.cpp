@@ -59,7 +59,7 @@ void CellGrid::tabulate_runs() {
   runs_.reserve(9 * cells);
   std::array<std::size_t, 27> list{};
   for (std::size_t c = 0; c < cells; ++c) {
-    const int n = neighbour_cells(c, list);
+    const int n = neighbor_cells(c, list);
     for (int k = 0; k < n; ++k) {
       const auto cell = static_cast<int32_t>(list[static_cast<std::size_t>(k)]);
       if (k > 0 && cell == runs_.back().last + 1)
@@ -71,7 +71,7 @@ void CellGrid::tabulate_runs() {
   }
 }
 
-int CellGrid::neighbour_cells(std::size_t c, std::array<std::size_t, 27>& out) const {
+int CellGrid::neighbor_cells(std::size_t c, std::array<std::size_t, 27>& out) const {
   const int cx = static_cast<int>(c % static_cast<std::size_t>(dims_[0]));
   const int cy = static_cast<int>((c / static_cast<std::size_t>(dims_[0])) % static_cast<std::size_t>(dims_[1]));
   const int cz = static_cast<int>(c / (static_cast<std::size_t>(dims_[0]) * dims_[1]));

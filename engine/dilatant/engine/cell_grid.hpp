@@ -48,7 +48,7 @@ class CellGrid {
   const std::vector<int64_t>& cell_order() const { return sorted_; }
 
  private:
-  int neighbour_cells(std::size_t c, std::array<std::size_t, 27>& out) const;
+  int neighbor_cells(std::size_t c, std::array<std::size_t, 27>& out) const;
   void tabulate_runs();
 
   std::array<int, 3> dims_{0, 0, 0};
