@@ -16,7 +16,6 @@
 #include <utility>
 #include <vector>
 
-#include "dilatant/common/counter_rng.hpp"
 #include "dilatant/common/vec3.hpp"
 #include "dilatant/engine/aligned_vector.hpp"
 #include "dilatant/engine/cell_grid.hpp"
@@ -31,6 +30,15 @@
 namespace {
 
 using namespace dilatant;
+
+// Deterministic uniform numbers in [0, 1) (64-bit LCG, top 53 bits).
+struct Lcg {
+  uint64_t s;
+  double next() {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(s >> 11) * 0x1.0p-53;
+  }
+};
 
 struct Case {
   Domain domain;
@@ -48,14 +56,13 @@ Case random_case(std::size_t n, uint64_t seed) {
   c.domain.hi = {9.7 * d, 7.3 * d, 8.1 * d};  // not whole cells: the last cell is wider
   c.domain.periodic = {true, true, false};
   c.skin = 0.125 * d;
-  const CounterStreams rng(seed);  // particle k draws from stream k
+  Lcg rng{seed};
   for (std::size_t k = 0; k < n; ++k) {
-    const CounterRng r = rng.stream(k);
     ParticleInit p;
     p.id = static_cast<int64_t>(k);
-    p.position = {r.uniform(0) * c.domain.hi.x, r.uniform(1) * c.domain.hi.y, r.uniform(2) * c.domain.hi.z};
-    p.radius = 0.5 * d * (0.8 + 0.4 * r.uniform(3));
-    p.group = r.uniform(4) < 0.1 ? Group::kinematic : Group::free;
+    p.position = {rng.next() * c.domain.hi.x, rng.next() * c.domain.hi.y, rng.next() * c.domain.hi.z};
+    p.radius = 0.5 * d * (0.8 + 0.4 * rng.next());
+    p.group = rng.next() < 0.1 ? Group::kinematic : Group::free;
     c.store.add(p, 2500.0);
   }
   return c;
@@ -146,13 +153,12 @@ TEST(NeighborList, MatchesTheDefinitionWhenSparse) {
 // Velocities of a sheared, stirred packing: a flow along x growing with z up to
 // `shear` (m/s), plus random speeds from 1 mm/s to `stir` in every direction.
 std::vector<Vec3d> sheared_velocities(const Case& c, double shear, double stir, uint64_t seed) {
-  const CounterStreams rng(seed);  // particle n draws from stream n
+  Lcg rng{seed};
   std::vector<Vec3d> v(c.store.size());
   for (std::size_t n = 0; n < v.size(); ++n) {
-    const CounterRng r = rng.stream(n);
-    const double speed = stir > 0 ? std::pow(10.0, -3 + std::log10(stir / 1e-3) * r.uniform(0)) : 0.0;
-    v[n] = {shear * c.store.z[n] / c.domain.hi.z + speed * (2 * r.uniform(1) - 1), speed * (2 * r.uniform(2) - 1),
-            speed * (2 * r.uniform(3) - 1)};
+    const double speed = stir > 0 ? std::pow(10.0, -3 + std::log10(stir / 1e-3) * rng.next()) : 0.0;
+    v[n] = {shear * c.store.z[n] / c.domain.hi.z + speed * (2 * rng.next() - 1), speed * (2 * rng.next() - 1),
+            speed * (2 * rng.next() - 1)};
   }
   return v;
 }
@@ -316,8 +322,8 @@ TEST(NeighborList, SharedBlocksListEveryReadingTask) {
   double rmax = 0;
   for (double r : sorted.store.radius) rmax = std::max(rmax, r);
   sorted.domain.hi.z *= 4;  // 4 times the height at the same density
-  const CounterRng rng(31, 0);
-  for (std::size_t n = 0; n < sorted.store.size(); ++n) sorted.store.z[n] = rng.uniform(n) * sorted.domain.hi.z;
+  Lcg rng{31};
+  for (double& z : sorted.store.z) z = rng.next() * sorted.domain.hi.z;
   CellGrid grid;
   grid.bin(sorted.store, sorted.domain, 2 * rmax + sorted.skin);
   sorted.store.permute(std::vector<std::size_t>(grid.cell_order().begin(), grid.cell_order().end()));
