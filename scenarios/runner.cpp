@@ -390,23 +390,24 @@ int Run::execute() {
   const bool show = !options_.quiet && ::isatty(STDERR_FILENO);
   Progress progress(show, sim_->step(), params_.end_step, params_.settings.timestep, sim_->particles().size());
   auto next_multiple = [](int64_t step, int64_t every) { return (step / every + 1) * every; };
-  // A stop request is acted on within about a second of wall time (at 2e7
-  // particle-steps/s), not at the next frame, which may be hours away: the run stops
-  // between two steps with a checkpoint there, from which --resume continues to the
-  // same bytes (a run split into calls of any length is the same run).
-  const int64_t poll_steps =
-      std::max<int64_t>(1, static_cast<int64_t>(2e7 / static_cast<double>(std::max<std::size_t>(1, sim_->particles().size()))));
-  while (sim_->step() < params_.end_step && stop_signal_number() == 0) {
+  // A stop request is acted on at the next series row, not at the next frame, which
+  // may be hours away: a checkpoint there, from which --resume continues to the same
+  // bytes. Rows, not any step: the scenarios' series state (wall stresses summed since
+  // the last row, the hopper's positions at it) is kept only as of a row, and frames
+  // fall on rows too (run_parameters.cpp).
+  while (sim_->step() < params_.end_step) {
     const int64_t step = sim_->step();
     const int64_t target = std::min({next_multiple(step, params_.series_steps),
-                                     next_multiple(step, params_.frame_steps), params_.end_step, step + poll_steps});
+                                     next_multiple(step, params_.frame_steps), params_.end_step});
     advance(target - step);
-    if (sim_->step() % params_.series_steps == 0) write_series_row();
+    const bool row = sim_->step() % params_.series_steps == 0;
+    if (row) write_series_row();
     if (sim_->step() % params_.frame_steps == 0) {
       write_frame();
       if (frames_written_ % params_.checkpoint_every == 0) checkpoint();
     }
     progress.update(sim_->step());
+    if (row && stop_signal_number() != 0) break;
   }
   progress.finish(sim_->step());
   checkpoint();

@@ -35,7 +35,7 @@ class Deadline:
 
 
 # Set by the SIGTERM/SIGINT handler of the command line (campaign.py): a scheduler's
-# time limit (Slurm sends SIGTERM) stops the run within a second, like the deadline.
+# time limit (Slurm sends SIGTERM) stops the run at its next series row, like the deadline.
 STOP_REQUESTED = [False]
 
 
@@ -56,8 +56,8 @@ class Run:
 
     # --- the executable -----------------------------------------------------------
     def exe(self, args):
-        """One invocation; SIGTERM at the deadline (the runner stops within about a
-        second with a checkpoint, between frames if need be). Returns wall seconds."""
+        """One invocation; SIGTERM at the deadline (the runner stops at its next
+        series row with a checkpoint, between frames if need be). Returns wall seconds."""
         cmd = self.base + args
         t = time.time()
         with open(self.logfile, "a") as lf:

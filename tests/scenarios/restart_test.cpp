@@ -132,7 +132,7 @@ TEST(Restart, SigtermWritesACheckpointThenResumesExactly) {
 }
 
 // With frames far apart (here only the first and the last), a stop does not wait for
-// the next frame: it is acted on within about a second, between two frames.
+// the next frame: it is acted on at the next series row, between two frames.
 TEST(Restart, SigtermDoesNotWaitForTheNextFrame) {
   ScratchDir dir;
   EXPECT_EQ(frames_before_stop_then_resume(dir, "0.04"), 1u);  // the initial frame only
