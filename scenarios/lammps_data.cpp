@@ -86,7 +86,7 @@ DumpFrame read_data_file(std::istream& in, const std::string& path) {
                              " of " + std::to_string(n) + " lines");
       ++line;
       split_words(text, row_words);
-      if (!row_words.empty()) return static_cast<const std::vector<std::string>&>(row_words);
+      if (!row_words.empty()) return row_words;
     }
   };
 

@@ -117,6 +117,11 @@ void resolve_config(Config& config, const Options& o, const Paths& paths) {
     if (o.resume) throw ConfigError("--seed: a resumed run keeps its packing; do not pass --seed with --resume");
     config.assign_value("run.seed", *o.seed, "--seed");
   }
+  // --steps 0 would be run.steps = 0, which means "from run.duration" (25 s of the
+  // study by default): refused rather than run for hours.
+  if (o.steps && *o.steps == 0)
+    throw ConfigError("--steps 0: give at least 1 step (run.steps = 0 in a config means: run for run.duration; "
+                      "--duration sets the simulated time)");
   if (o.steps) config.assign_value("run.steps", *o.steps, "--steps");
   if (o.duration) {
     config.assign_value("run.duration", *o.duration, "--duration");
@@ -442,17 +447,7 @@ int run_scenario_main(int argc, char** argv, Scenario& scenario) {
   app.add_option("--threads", o.threads, "worker threads (run.threads)");
   app.add_option("--seed", o.seed, "random seed (run.seed)");
   auto* duration = app.add_option("--duration", o.duration, "simulated time to run in total [s] (run.duration)");
-  // --steps 0 would be run.steps = 0, which means "from run.duration" (25 s of the
-  // study by default): refused rather than run for hours.
-  app.add_option("--steps", o.steps, "steps to run in total, at least 1 (run.steps)")
-      ->excludes(duration)
-      ->check(CLI::Validator(
-          [](const std::string& v) {
-            return v.find_first_not_of(" 0") == std::string::npos
-                       ? std::string("0 steps: give at least 1 (--duration for simulated time)")
-                       : std::string();
-          },
-          "", "at least 1"));
+  app.add_option("--steps", o.steps, "steps to run in total, at least 1 (run.steps)")->excludes(duration);
   app.add_option("--frame-every", o.frame_every, "simulated time between frames [s] (run.frame_every)");
   app.add_flag("--quiet", o.quiet, "no progress or summary output");
   auto* resume = app.add_flag("--resume", o.resume, "continue the run in --out from its last checkpoint");

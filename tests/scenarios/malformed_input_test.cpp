@@ -181,8 +181,7 @@ TEST(MalformedInput, ConfigValuesMisreportedBefore) {
 TEST(MalformedInput, ZeroStepsOnTheCommandLine) {
   ScratchDir dir;
   const Result r = run(dir, "dilatant-box", "--out " + (dir / "out") + " --quiet --steps 0");
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("--steps: 0 steps: give at least 1"), std::string::npos) << r.err;
+  expect_refused(r, {"--steps 0: give at least 1 step"});
   EXPECT_FALSE(std::filesystem::exists(dir / "out/frames.h5"));
 }
 

@@ -114,9 +114,9 @@ namespace detail {
 inline constexpr std::size_t prefetch_distance = 32;
 
 // The per-slot state (law constants, history) of contacts slot[0..n), which are
-// ascending: the lines of the first and the last slot cover them when the contacts
-// are dense, as they are (about half the slots touch). The gathers by slot do not
-// start the hardware prefetchers.
+// ascending: the lines of the first and the last slot only, a hint for where the
+// stream goes (the gathers by slot start no hardware prefetch); asking for every line
+// between was not measured.
 template <class Law>
 DILATANT_KERNEL void prefetch_slot_state(const PairStateView& st, const int32_t* slot, std::size_t n) {
   for (const int32_t k : {slot[0], slot[n - 1]}) {
