@@ -33,5 +33,16 @@ if [ -n "$hours" ]; then
   # Each run stops at its next frame once the deadline minus a margin is reached (Snakefile: MARGIN).
   cfg+=("deadline=$(python3 -c "import time; print(int(time.time() + 3600 * $hours))")")
 fi
+# Runs already begun (a stored state, no done.json) go first, so that a campaign continued
+# over many sittings finishes runs rather than starting new ones.
+results="$here/results/$profile"
+for c in "${cfg[@]}"; do case "$c" in results=*) results=${c#results=} ;; esac; done
+started=()
+for state in "$results"/*/state.json; do
+  [ -f "$state" ] && [ ! -f "$(dirname "$state")/done.json" ] && started+=("$(dirname "$state")/done.json")
+done
+# The greedy scheduler: Snakemake 7's ILP scheduler overflows on --prioritize's infinite
+# priority and then starts every prioritized job at once, whatever --cores says.
+[ ${#started[@]} -gt 0 ] && set -- --scheduler greedy --prioritize "${started[@]}" "$@"
 exec snakemake -s "$here/Snakefile" --cores "$cores" --keep-going --rerun-triggers mtime \
   --directory "$here" --config profile="$profile" build="$build" "${cfg[@]}" "$@"
