@@ -333,9 +333,9 @@ void Config::load_text(const std::string& text, const std::string& source) {
       }
       if (it == keys_.end()) {
         // A section given as a value ("analysis = 3"): say so, not "unknown key".
-        const std::string prefix = name + ".";
-        const auto first = keys_.lower_bound(prefix);
-        if (first != keys_.end() && first->first.compare(0, prefix.size(), prefix) == 0)
+        const std::string section = name + ".";
+        const auto first = keys_.lower_bound(section);
+        if (first != keys_.end() && first->first.compare(0, section.size(), section) == 0)
           throw ConfigError(source + ": '" + name + "' must be a table ([" + name + "])",
                             {source, name, 0, node_text(node)});
         assign_value(name, std::string(), source);  // throws: unknown key

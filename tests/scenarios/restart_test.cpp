@@ -115,7 +115,9 @@ std::size_t frames_before_stop_then_resume(const ScratchDir& dir, const std::str
     const io::FrameReader partial(dir / "b/frames.h5");
     frames = partial.steps().size();
     const long long checkpointed = std::stoll(read_text(dir / "b/checkpoint.latest"));
-    if (frames > 0) EXPECT_GE(checkpointed, partial.steps().back());  // at the stop, between frames or at one
+    if (frames > 0) {
+      EXPECT_GE(checkpointed, partial.steps().back());  // at the stop, between frames or at one
+    }
     EXPECT_GT(checkpointed, 0);
     EXPECT_LT(checkpointed, 40000);
   }
