@@ -301,21 +301,29 @@ void PairContacts::save(BinaryWriter& w) const {
   for (const auto& c : constants_) w.array(c);
   w.array(friction_), w.array(shear_x_), w.array(shear_y_), w.array(shear_z_), w.array(flag_);
   w.array(shear_jx_), w.array(shear_jy_), w.array(shear_jz_);
-  w.array(force_x_), w.array(force_y_), w.array(force_z_), w.array(j_side_);
 }
 
-void PairContacts::load(BinaryReader& r, std::size_t slots, const ForceSettings& s) {
+void PairContacts::load(BinaryReader& r, std::size_t slots, const ForceSettings& s, uint32_t version) {
   for (auto& c : constants_) r.array(c);
   r.array(friction_), r.array(shear_x_), r.array(shear_y_), r.array(shear_z_), r.array(flag_);
   r.array(shear_jx_), r.array(shear_jy_), r.array(shear_jz_);
-  r.array(force_x_), r.array(force_y_), r.array(force_z_), r.array(j_side_);
+  bool consistent = true;
+  if (version == 5) {  // then dropped: nothing reads them before the next step rewrites them
+    UninitializedVector<double> stored_force[3];
+    UninitializedVector<JSide> stored_j_side;
+    for (auto& f : stored_force) r.array(f);
+    r.array(stored_j_side);
+    for (const auto& f : stored_force) consistent = consistent && f.size() == slots;
+    consistent = consistent && stored_j_side.size() == slots;
+  }
+  force_x_.assign(slots, 0.0), force_y_.assign(slots, 0.0), force_z_.assign(slots, 0.0);
+  j_side_.assign(slots, JSide{});
   // The sizes size_state gives these arrays for this run's settings.
   const int constant_count =
       with_contact_law(s.model, [](auto law) { return static_cast<int>(decltype(law)::constant_count); });
   const std::size_t j_slots = s.two_sided_periodic_pairs ? slots : 0;
-  bool consistent = friction_.size() == (material_count_ > 1 ? slots : 0) && j_side_.size() == slots &&
-                    flag_.size() == slots;
-  for (const auto* v : {&shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_})
+  consistent = consistent && friction_.size() == (material_count_ > 1 ? slots : 0) && flag_.size() == slots;
+  for (const auto* v : {&shear_x_, &shear_y_, &shear_z_})
     consistent = consistent && v->size() == slots;
   for (const auto* v : {&shear_jx_, &shear_jy_, &shear_jz_}) consistent = consistent && v->size() == j_slots;
   for (int c = 0; c < max_pair_constants; ++c)

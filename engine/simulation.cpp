@@ -377,8 +377,12 @@ namespace dilatant {
 namespace {
 constexpr uint64_t checkpoint_magic = 0x544b43544e414c49ULL;  // "ILANTCKT"
 // 2: walls through a candidate list; 3: the force task plan rebuilt on load, not stored;
-// 4: the j-side histories of pairs across a periodic boundary; 5: a checksum at the end
-constexpr uint32_t checkpoint_version = 5;
+// 4: the j-side histories of pairs across a periodic boundary; 5: a checksum at the end;
+// 6: without the pair forces kept for output and the j-side sums (PairContacts::save),
+// 39 % of the hopper's file, 15 % of it compressed. Version 5 still loads: the study's
+// unfinished runs were stored in it.
+constexpr uint32_t checkpoint_version = 6;
+constexpr uint32_t oldest_readable_checkpoint = 5;
 }  // namespace
 
 void Simulation::save_checkpoint(const std::string& path) const {
@@ -412,9 +416,9 @@ void Simulation::load_checkpoint(BinaryReader& r) {
   uint32_t version = 0;
   r.value(magic), r.value(version);
   if (magic != checkpoint_magic) throw SimulationError(path + ": not a dilatant checkpoint");
-  if (version != checkpoint_version)
+  if (version < oldest_readable_checkpoint || version > checkpoint_version)
     throw SimulationError(path + ": checkpoint version " + std::to_string(version) + ", this build reads " +
-                          std::to_string(checkpoint_version));
+                          std::to_string(oldest_readable_checkpoint) + " to " + std::to_string(checkpoint_version));
   r.verify_checksum();
   r.value(step_), r.value(time_);
   if (step_ < 0 || !std::isfinite(time_) || time_ < 0)
@@ -437,7 +441,7 @@ void Simulation::load_checkpoint(BinaryReader& r) {
   check_cell_count();
   neighbors_.load(r, n);
   force_tasks_.build(neighbors_, scheduler_);
-  pairs_.load(r, neighbors_.pair_count(), settings_);
+  pairs_.load(r, neighbors_.pair_count(), settings_, version);
   wall_contacts_.load(r, walls_.size(), n);
   r.expect_end();
   update_index_of_id();

@@ -71,6 +71,20 @@ TEST(Restart, ResumesFromACheckpointWithoutItsFrameFile) {
   EXPECT_EQ(a.metadata().domain.gravity, b.metadata().domain.gravity);
 }
 
+// A checkpoint of the previous format (version 5, with the pair forces kept for output
+// and the j-side sums; tests/data/checkpoint_v5/README.md) still loads, and the run
+// continues to the bytes that the version which wrote it continued to: the study's
+// unfinished runs are stored in it.
+TEST(Restart, AVersion5CheckpointContinuesAsTheBuildThatWroteIt) {
+  ScratchDir dir;
+  const std::string data = std::string(DILATANT_TEST_DATA_DIR) + "/checkpoint_v5";
+  std::filesystem::copy(data + "/run", dir / "b");
+  const Result r = run(dir, "dilatant-shear-cell", "--out " + (dir / "b") + " --resume --steps 3000 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_frames(data + "/expected_frames.h5", dir / "b/frames.h5");
+  EXPECT_EQ(read_text(data + "/expected_series.csv"), read_text(dir / "b/series.csv"));
+}
+
 TEST(Restart, HopperFramesAfterTheCheckpointAreRewrittenExactly) {
   ScratchDir dir;
   const std::string args =

@@ -84,10 +84,14 @@ class PairContacts {
                const ForceSettings& s, bool update_history, bool record_forces, Scheduler& sched,
                const std::function<void(std::size_t task)>& task_done = {});
 
-  /// Checkpointing: all per-slot state, exactly.
+  /// Checkpointing: the per-slot state the next step reads, exactly. Left out: the
+  /// forces kept for output (force(k): every frame follows a recording pass) and the
+  /// j-side sums (each is rewritten by its pair's task before its block reads it, and
+  /// zero while the pair does not touch), which start as zero after a load.
   void save(BinaryWriter& w) const;
-  /// Checks every array against `slots` and the sizes `s` gives them.
-  void load(BinaryReader& r, std::size_t slots, const ForceSettings& s);
+  /// Checks every array against `slots` and the sizes `s` gives them. A checkpoint of
+  /// `version` 5 also holds the forces and j-side sums: read, checked, and dropped.
+  void load(BinaryReader& r, std::size_t slots, const ForceSettings& s, uint32_t version);
 
   /// Adds to force/torque what particle n receives as j from pairs of earlier
   /// tasks of `plan`, in column order: one contiguous run, zero for pairs not
@@ -110,7 +114,8 @@ class PairContacts {
 
   std::size_t size() const { return flag_.size(); }
   bool touching(std::size_t k) const { return flag_[k] != 0; }
-  /// Force on i of a touching slot (N), as of the last compute with record_forces.
+  /// Force on i of a touching slot (N), as of the last compute with record_forces
+  /// (zero after a checkpoint is loaded, until the next such compute).
   Vec3d force(std::size_t k) const { return {force_x_[k], force_y_[k], force_z_[k]}; }
   Vec3d shear(std::size_t k) const { return {shear_x_[k], shear_y_[k], shear_z_[k]}; }
   /// j's side of the history: its own for a two-sided periodic pair, else -shear(k).
