@@ -22,6 +22,17 @@ class RunFailed(Exception):
     pass
 
 
+def frame_times(t_before, t_now, frame_every):
+    """The times of the frames an invocation wrote between t_before and t_now (exclusive,
+    inclusive): the multiples of frame_every, where the runner writes them. Either end
+    may lie between two frames (a stop at the deadline ends a run at its next series
+    row); the last of them is the frame file's last frame."""
+    first = math.floor(t_before / frame_every + 1e-6) + 1
+    last = math.floor(t_now / frame_every + 1e-6)
+    return [round(m * frame_every, 9) for m in range(first, last + 1)]
+
+
+
 class Deadline:
     """Wall-clock limit of this invocation (epoch seconds; None: none). `margin`: the
     time one frame interval may still need after the stop request (the executables
@@ -226,13 +237,11 @@ class Run:
     def store_frame_profiles(self, t_before, t_now):
         """Coarse-grains each frame recorded in (t_before, t_now] on its own and appends
         its profiles to the results (the frames themselves are not kept)."""
-        ph = self.ph
-        n = int(round((t_now - t_before) / ph.frame_every))
+        times = frame_times(t_before, t_now, self.ph.frame_every)
         have = store.recorded_frame_times(os.path.join(self.results, "frame_profiles.csv.gz"))
         out, tmp = [], os.path.join(self.work, "frame_analysis")
         layout = ["--layout", "hopper"] if self.run["kind"] == "hopper" else []
-        for k in range(n, 0, -1):  # the frame k from the end of the file
-            t = round(t_now - (k - 1) * ph.frame_every, 9)
+        for k, t in zip(range(len(times), 0, -1), times):  # the frame k from the end of the file
             if t in have:
                 continue
             window = "-%d:%s" % (k, "" if k == 1 else "-%d" % (k - 1))

@@ -13,7 +13,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                                 "reproduction"))
-from pipeline import profile_fits, runs, steady, store  # noqa: E402
+from pipeline import profile_fits, runs, simulate, steady, store  # noqa: E402
 
 
 def ar1(n, rho, seed):
@@ -24,6 +24,24 @@ def ar1(n, rho, seed):
     for k in range(1, n):
         x[k] = rho * x[k - 1] + e[k]
     return x
+
+
+class FrameTimes(unittest.TestCase):
+    def test_an_invocation_between_frames(self):
+        # The chute of 2026-12-22: recording from 12.0 s, stopped at the deadline at
+        # 20.76 s (a series row between frames): 87 frames, 12.1 to 20.7 s. Counting
+        # (t_now - t_before) / frame_every gave 88 and asked for a frame before the file's first.
+        t = simulate.frame_times(12.0, 20.76, 0.1)
+        self.assertEqual(len(t), 87)
+        self.assertEqual((t[0], t[-1]), (12.1, 20.7))
+        # ... and the continuation from there to the end of the recording: 20.8 to 25.9 s.
+        t = simulate.frame_times(20.76, 25.9, 0.1)
+        self.assertEqual((len(t), t[0], t[-1]), (52, 20.8, 25.9))
+
+    def test_on_the_grid(self):
+        self.assertEqual(simulate.frame_times(3.2, 4.2, 0.1), [round(3.3 + 0.1 * k, 9) for k in range(10)])
+        self.assertEqual(simulate.frame_times(4.27, 4.27, 0.1), [])
+        self.assertEqual(simulate.frame_times(4.2, 4.27, 0.1), [])
 
 
 class BlockBootstrap(unittest.TestCase):
