@@ -100,11 +100,15 @@ def cmd_status(a):
             continue
         wall = (st.get("wall_spinup", 0) + st.get("wall_record", 0)) / 3600
         t = st.get("t_end", st.get("t_steady", st["t"]) + st.get("t_recorded", 0))
+        # Steady at the end of the spin-up, and (once finished) over the whole recording.
+        stationary = {True: "yes", False: "**no**"}.get(st.get("converged"), "-")
+        if st.get("converged") and not st.get("record_check", {}).get("ok", True):
+            stationary = "**no**: drifts in the recording"
         print("| %s | %s | %.2f | %s | %s | %.2f | %.2f |" % (
             r["name"], "finished" if st["phase"] == "done" else st["phase"] +
             (" (checkpoint stored)" if os.path.exists(os.path.join(a.results, r["name"], "checkpoint.tar.xz"))
              else ""), t, "%.2f" % st["t_steady"] if "t_steady" in st else "-",
-            {True: "yes", False: "**no**"}.get(st.get("converged"), "-"), st.get("t_recorded", 0), wall))
+            stationary, st.get("t_recorded", 0), wall))
     return 0
 
 
