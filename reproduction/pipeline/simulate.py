@@ -32,7 +32,6 @@ def frame_times(t_before, t_now, frame_every):
     return [round(m * frame_every, 9) for m in range(first, last + 1)]
 
 
-
 class Deadline:
     """Wall-clock limit of this invocation (epoch seconds; None: none). `margin`: the
     time one frame interval may still need after the stop request (the executables
