@@ -7,6 +7,7 @@ them, reproduction/run.sh calls Snakemake (reproduction/README.md).
   campaign.py analyze   --profile P --group G ...           dilatant-analyze over a group's frames
   campaign.py block-fits --profile P --group G ...          fits + block bootstrap from stored profiles
   campaign.py status    --profile P --bindir B             each run's state (what has run, what is left)
+  campaign.py reopen    --profile P --bindir B --run NAME  a run that finished drifting records on
   campaign.py report    --profile P ...                     constants, figures, report.md
 """
 
@@ -107,8 +108,36 @@ def cmd_status(a):
         print("| %s | %s | %.2f | %s | %s | %.2f | %.2f |" % (
             r["name"], "finished" if st["phase"] == "done" else st["phase"] +
             (" (checkpoint stored)" if os.path.exists(os.path.join(a.results, r["name"], "checkpoint.tar.xz"))
-             else ""), t, "%.2f" % st["t_steady"] if "t_steady" in st else "-",
+             else ""), t, ("%.2f" % st["t_steady"] + (" (moved on %.1f)" % st["slid"] if st.get("slid") else ""))
+            if "t_steady" in st else "-",
             stationary, st.get("t_recorded", 0), wall))
+    return 0
+
+
+def cmd_reopen(a):
+    """A run that finished while its recording drifted (its start had moved on by the
+    profile's slide_max, or it finished before the recording was judged as a whole):
+    records on from its final checkpoint, sliding again up to slide_max from now."""
+    res = os.path.join(a.results, a.run)
+    st = store.load_json(os.path.join(res, "state.json"))
+    final = os.path.join(res, store.FINAL_CHECKPOINT)
+    if not st or st.get("phase") != "done":
+        sys.exit("campaign.py reopen: %s has not finished (%s)" % (a.run, os.path.join(res, "state.json")))
+    if st.get("record_check", {}).get("ok", True):
+        sys.exit("campaign.py reopen: %s finished stationary: nothing to continue" % a.run)
+    if not os.path.exists(final):
+        sys.exit("campaign.py reopen: %s has no %s to continue from" % (a.run, final))
+    for k in ("t_end", "record_check", "autocorr_time", "mean_phi_se", "frames_recorded", "steps", "wall_total",
+              "particle_steps_per_s", "particles"):
+        st.pop(k, None)
+    st.update(phase="record", slid=0.0, reopened=st.get("reopened", 0) + 1)
+    # The work directory's checkpoint is that same final one when it is there; else
+    # (another machine) the stored one is unpacked by the next simulate.
+    os.replace(final, os.path.join(res, store.CHECKPOINT))
+    store.save_json(os.path.join(res, "state.json"), st)
+    os.remove(os.path.join(res, "done.json"))
+    log("%s: reopened at %.2f s simulated (recording from %.2f s); run the campaign to continue it" % (
+        a.run, st["t_steady"] + st["t_recorded"], st["t_steady"]))
     return 0
 
 
@@ -156,6 +185,9 @@ def parser():
     p.set_defaults(func=cmd_block_fits)
     p = common(sub.add_parser("status", help="each run's state (a Markdown table)"))
     p.set_defaults(func=cmd_status)
+    p = common(sub.add_parser("reopen", help="a run that finished drifting records on"))
+    p.add_argument("--run", required=True)
+    p.set_defaults(func=cmd_reopen)
     p = common(sub.add_parser("report", help="constants, figures and report.md"))
     p.add_argument("--docdir", required=True, help="where constants.json, the figures and reproduction.md go")
     p.set_defaults(func=cmd_report)

@@ -27,9 +27,13 @@ FIELDS = ("phi", "d", "P", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy", "sigm
 
 
 def load_run(results, name):
-    """frame_profiles.csv.gz -> (frame times, fields[frame, position, field])."""
+    """frame_profiles.csv.gz -> (frame times, fields[frame, position, field]): the frames
+    after the run's t_steady (a recording that drifted moved its start on, and its
+    earlier frames count as spin-up, simulate.slide_recording)."""
     header, rows = store.read_frame_profiles(os.path.join(results, name, "frame_profiles.csv.gz"))
     col = {h: k for k, h in enumerate(header)}
+    t_steady = (store.load_json(os.path.join(results, name, "state.json")) or {}).get("t_steady", -math.inf)
+    rows = [r for r in rows if float(r[0]) > t_steady + 1e-9]
     times = sorted({float(r[0]) for r in rows})
     positions = sorted({int(r[col["position"]]) for r in rows})
     t_index, p_index = {t: k for k, t in enumerate(times)}, {p: k for k, p in enumerate(positions)}

@@ -22,14 +22,17 @@ class Phases:
     (frames every frame_every); record_min/record_chunk: when set, the recording is done
     in chunks and may end after record_min once the run's profiles are stationary and the
     block-bootstrap error of its mean phi is below phi_se_target (no-gravity shear cells
-    of the study)."""
+    of the study); slide/slide_max: when set, a recording that has reached its length
+    but drifts over it moves on by `slide` (its first frames become spin-up) until it is
+    stationary or has moved by slide_max in all (simulate.slide_recording)."""
 
     def __init__(self, chunk, window, spin_min, spin_max, record, frame_every, record_min=None,
-                 record_chunk=None, phi_se_target=None):
+                 record_chunk=None, phi_se_target=None, slide=None, slide_max=None):
         self.chunk, self.window = chunk, window
         self.spin_min, self.spin_max = spin_min, spin_max
         self.record, self.frame_every = record, frame_every
         self.record_min, self.record_chunk, self.phi_se_target = record_min, record_chunk, phi_se_target
+        self.slide, self.slide_max = slide, slide_max
 
     def frames(self, recorded=None):
         return int(round((self.record if recorded is None else recorded) / self.frame_every))
@@ -68,11 +71,16 @@ QUICK = Phases(chunk=0.01, window=0.01, spin_min=0.01, spin_max=0.03, record=0.0
 # 40 mm is 2 strain units per second). The no-gravity cells may stop recording after
 # 5 s once stationary with a mean-phi error below 0.0005; the creeping gravity cell
 # needs strains of order 1 at I ~ 1e-4 (tens of seconds), so it may spin up for 40 s.
+# A 2 s spin-up window cannot see a slow drift: the chute's plug densified by 0.011 in
+# phi and its mean vx rose 4 % over its first 20 s of recording (2026-12-22). So a
+# recording is judged over its whole 20 s, and one that drifts moves on 2 s at a time
+# (the 2 s of frames become spin-up) for up to 20 s more.
+SLIDE = dict(slide=2.0, slide_max=20.0)
 STUDY_CELL = Phases(chunk=0.1, window=2.0, spin_min=1.0, spin_max=10.0, record=20.0, frame_every=0.1,
-                    record_min=5.0, record_chunk=1.0, phi_se_target=0.0005)
-STUDY_GRAVITY = Phases(chunk=0.1, window=2.0, spin_min=2.0, spin_max=40.0, record=20.0, frame_every=0.1)
-STUDY_CHUTE = Phases(chunk=0.1, window=2.0, spin_min=2.0, spin_max=20.0, record=20.0, frame_every=0.1)
-STUDY_HOPPER = Phases(chunk=0.1, window=2.0, spin_min=1.0, spin_max=10.0, record=20.0, frame_every=0.1)
+                    record_min=5.0, record_chunk=1.0, phi_se_target=0.0005, **SLIDE)
+STUDY_GRAVITY = Phases(chunk=0.1, window=2.0, spin_min=2.0, spin_max=40.0, record=20.0, frame_every=0.1, **SLIDE)
+STUDY_CHUTE = Phases(chunk=0.1, window=2.0, spin_min=2.0, spin_max=20.0, record=20.0, frame_every=0.1, **SLIDE)
+STUDY_HOPPER = Phases(chunk=0.1, window=2.0, spin_min=1.0, spin_max=10.0, record=20.0, frame_every=0.1, **SLIDE)
 
 I_TARGETS = {"quick": [0.02, 0.3], "short": [0.005, 0.01, 0.03, 0.08, 0.15, 0.3],
              # The measured I comes out 1.5-1.9 I* at the top (docs/reproduction.md): 0.5

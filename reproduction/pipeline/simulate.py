@@ -32,6 +32,21 @@ def frame_times(t_before, t_now, frame_every):
     return [round(m * frame_every, 9) for m in range(first, last + 1)]
 
 
+def slide_recording(st, ph, ok, failing, t_now):
+    """A recording that has reached its length (st["t_steady"] + ph.record) but drifts
+    over it (ok False, `failing` its columns): its start moves on by ph.slide, the frames
+    before the new start count as spin-up, and the run records on; not beyond ph.slide_max
+    in all. Returns True when it moved."""
+    slid = st.get("slid", 0.0)
+    if ok or ph.slide is None or slid + ph.slide > ph.slide_max + 1e-9:
+        return False
+    st["t_steady"] = round(st["t_steady"] + ph.slide, 9)
+    st["slid"] = round(slid + ph.slide, 9)
+    st["t_recorded"] = round(t_now - st["t_steady"], 9)
+    st.setdefault("slides", []).append(dict(t=round(t_now, 9), failing=failing))
+    return True
+
+
 class Deadline:
     """Wall-clock limit of this invocation (epoch seconds; None: none). `margin`: the
     time one frame interval may still need after the stop request (the executables
@@ -175,14 +190,24 @@ class Run:
         chunk = ph.record_chunk or ph.record
         while st["phase"] == "record" and not self.stopped and not self.deadline.passed():
             t_end = round(st["t_steady"] + ph.record, 9)
-            t_target = round(min(t_end, st["t_steady"] + st["t_recorded"] + chunk), 9)
-            t_before = st["t_steady"] + st["t_recorded"]
-            st["wall_record"] += self.exe(["--resume", "--duration", fmt(t_target), "--frame-every",
-                                           fmt(ph.frame_every), "--set", "run.checkpoint_every=10"])
-            t_now = round(self.checkpoint_time(), 9)
-            self.store_frame_profiles(t_before, t_now)
-            st["t_recorded"] = round(t_now - st["t_steady"], 9)
-            if t_now >= t_end - 1e-9 or self.enough(st, t_now):
+            t_before = round(st["t_steady"] + st["t_recorded"], 9)
+            t_now = t_before
+            if t_before < t_end - 1e-9:  # else reopened at its end (campaign.py reopen): judge it first
+                t_target = round(min(t_end, t_before + chunk), 9)
+                st["wall_record"] += self.exe(["--resume", "--duration", fmt(t_target), "--frame-every",
+                                               fmt(ph.frame_every), "--set", "run.checkpoint_every=10"])
+                t_now = round(self.checkpoint_time(), 9)
+                self.store_frame_profiles(t_before, t_now)
+                st["t_recorded"] = round(t_now - st["t_steady"], 9)
+            if t_now >= t_end - 1e-9:
+                ok, det = steady.stationarity(self.series(), self.run["checks"], ph.record, t_now)
+                if slide_recording(st, ph, ok, steady.failing(det), t_now):
+                    self.log("%s: drifts over the recording (%s): its start moves on to %.2f s" % (
+                        st["name"], ", ".join(steady.failing(det)), st["t_steady"]))
+                    self.save(st)
+                else:
+                    self.finish(st, t_now)
+            elif self.enough(st, t_now):
                 self.finish(st, t_now)
             else:
                 self.save(st)
@@ -221,6 +246,10 @@ class Run:
         steps = int(round(t_end / self.timestep()))
         wall = st["wall_spinup"] + st["wall_record"]
         kept = {c: d for c, d in det.items() if "_slab_" not in c or not d["ok"]}
+        if not ok:
+            # Drifting still: its last checkpoint stays stored, so that the run can be
+            # continued (campaign.py reopen) instead of spun up again.
+            store.save_checkpoint(self.work, self.results, store.FINAL_CHECKPOINT)
         st.update(phase="done", t_end=t_end, record_check=dict(ok=ok, failing=steady.failing(det), details=kept),
                   autocorr_time=acf, mean_phi_se=se, frames_recorded=self.ph.frames(t_end - st["t_steady"]),
                   particles=n, steps=steps, wall_total=wall,

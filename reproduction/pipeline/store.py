@@ -5,6 +5,8 @@
   results/<profile>/<run>/series.csv.gz       the whole time series
   results/<profile>/<run>/frame_profiles.csv.gz  the coarse-grained profiles of every recorded frame
   results/<profile>/<run>/checkpoint.tar.xz   the latest checkpoint, only while unfinished
+  results/<profile>/<run>/final-checkpoint.tar.xz  the last checkpoint of a run that finished
+                                              drifting (to continue it: campaign.py reopen)
   results/<profile>/<run>/done.json           written when the run has finished (Snakemake's target)
 
 Never the frame files: they stay in the git-ignored work directory."""
@@ -52,17 +54,20 @@ def checkpoint_files(work):
     return step, [n for n in names if os.path.exists(os.path.join(work, n))]
 
 
-def save_checkpoint(work, results):
-    """The latest checkpoint of the work directory as checkpoint.tar.xz (xz, level 6)."""
+CHECKPOINT, FINAL_CHECKPOINT = "checkpoint.tar.xz", "final-checkpoint.tar.xz"
+
+
+def save_checkpoint(work, results, name=CHECKPOINT):
+    """The latest checkpoint of the work directory as results/name (xz, level 6)."""
     step, names = checkpoint_files(work)
-    tmp = os.path.join(results, "checkpoint.tar.xz.tmp")
+    tmp = os.path.join(results, name + ".tmp")
     with tarfile.open(tmp, "w:xz") as tar:
         for n in names:
             info = tar.gettarinfo(os.path.join(work, n), arcname=n)
             info.mtime, info.uid, info.gid, info.uname, info.gname = 0, 0, 0, "", ""
             with open(os.path.join(work, n), "rb") as f:
                 tar.addfile(info, f)
-    os.replace(tmp, os.path.join(results, "checkpoint.tar.xz"))
+    os.replace(tmp, os.path.join(results, name))
     return step
 
 

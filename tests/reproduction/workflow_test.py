@@ -5,14 +5,15 @@ profiles, the stored checkpoint. Seconds; numpy only."""
 
 import math
 import os
+import subprocess
 import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                                "reproduction"))
+REPRO = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "reproduction")
+sys.path.insert(0, REPRO)
 from pipeline import profile_fits, runs, simulate, steady, store  # noqa: E402
 
 
@@ -42,6 +43,72 @@ class FrameTimes(unittest.TestCase):
         self.assertEqual(simulate.frame_times(3.2, 4.2, 0.1), [round(3.3 + 0.1 * k, 9) for k in range(10)])
         self.assertEqual(simulate.frame_times(4.27, 4.27, 0.1), [])
         self.assertEqual(simulate.frame_times(4.2, 4.27, 0.1), [])
+
+
+class SlidingRecording(unittest.TestCase):
+    PH = runs.Phases(chunk=0.1, window=2.0, spin_min=2.0, spin_max=20.0, record=20.0, frame_every=0.1, slide=2.0,
+                     slide_max=6.0)
+
+    def test_a_drifting_recording_moves_on_until_its_allowance_is_spent(self):
+        # The chute of 2026-12-22: steady from 5.9 s by the 2 s spin-up window, its 20 s
+        # recording drifting.
+        st = dict(name="chute", t_steady=5.9, t_recorded=20.0)
+        self.assertTrue(simulate.slide_recording(st, self.PH, False, ["phi_slab_3"], 25.9))
+        self.assertEqual((st["t_steady"], st["t_recorded"], st["slid"]), (7.9, 18.0, 2.0))
+        self.assertEqual(st["slides"], [dict(t=25.9, failing=["phi_slab_3"])])
+        # Two more slides, each after 2 s more of recording; then the allowance is spent.
+        self.assertTrue(simulate.slide_recording(st, self.PH, False, [], 27.9))
+        self.assertTrue(simulate.slide_recording(st, self.PH, False, [], 29.9))
+        self.assertEqual((st["t_steady"], st["t_recorded"], st["slid"]), (11.9, 18.0, 6.0))
+        self.assertFalse(simulate.slide_recording(st, self.PH, False, [], 31.9))
+        self.assertEqual(st["t_steady"], 11.9)
+
+    def test_a_stationary_recording_or_a_profile_without_slides_stays(self):
+        st = dict(name="x", t_steady=5.9, t_recorded=20.0)
+        self.assertFalse(simulate.slide_recording(st, self.PH, True, [], 25.9))
+        self.assertFalse(simulate.slide_recording(st, runs.SHORT_CELL, False, ["height"], 25.9))
+        self.assertEqual((st["t_steady"], "slid" in st), (5.9, False))
+
+    def test_stored_profiles_before_the_recording_start_are_left_out(self):
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "run"))
+            header = "series,position,x,y,z," + ",".join(profile_fits.FIELDS)
+            fields = len(profile_fits.FIELDS)
+            rows = [(t, [",".join(["run", str(p), "0", "0", "0"] + ["%g" % (t + p)] * fields) for p in range(3)])
+                    for t in (1.0, 1.1, 1.2, 1.3)]
+            store.append_frame_profiles(os.path.join(d, "run"), [(t, header, r) for t, r in rows])
+            store.save_json(os.path.join(d, "run", "state.json"), dict(t_steady=1.1))
+            t, a = profile_fits.load_run(d, "run")
+            self.assertEqual(list(t), [1.2, 1.3])
+            self.assertEqual(a.shape, (2, 3, len(profile_fits.FIELDS)))
+            self.assertAlmostEqual(a[0, 2, 0], 3.2)
+
+
+class Reopen(unittest.TestCase):
+    def test_a_run_that_finished_drifting_records_on_from_its_final_checkpoint(self):
+        campaign = os.path.join(REPRO, "campaign.py")
+        with tempfile.TemporaryDirectory() as d:
+            res = os.path.join(d, "chute")
+            os.makedirs(res)
+            st = dict(name="chute", phase="done", t_steady=5.9, t_recorded=20.0, t_end=25.9, slid=0.0,
+                      record_check=dict(ok=False, failing=["phi_slab_3"]), frames_recorded=200)
+            store.save_json(os.path.join(res, "state.json"), st)
+            store.save_json(os.path.join(res, "done.json"), dict(name="chute"))
+            reopen = [sys.executable, campaign, "reopen", "--profile", "study", "--bindir", d, "--results", d,
+                      "--run", "chute"]
+            # Without its final checkpoint there is nothing to continue from.
+            self.assertNotEqual(subprocess.run(reopen, capture_output=True).returncode, 0)
+            with open(os.path.join(res, store.FINAL_CHECKPOINT), "wb") as f:
+                f.write(b"checkpoint")
+            self.assertEqual(subprocess.run(reopen, capture_output=True).returncode, 0)
+            st = store.load_json(os.path.join(res, "state.json"))
+            self.assertEqual((st["phase"], st["t_steady"], st["t_recorded"], st["slid"]), ("record", 5.9, 20.0, 0.0))
+            self.assertNotIn("t_end", st)
+            self.assertEqual(sorted(os.listdir(res)), [store.CHECKPOINT, "state.json"])
+            # A stationary finished run is not reopened.
+            st.update(phase="done", record_check=dict(ok=True))
+            store.save_json(os.path.join(res, "state.json"), st)
+            self.assertNotEqual(subprocess.run(reopen, capture_output=True).returncode, 0)
 
 
 class BlockBootstrap(unittest.TestCase):
