@@ -50,6 +50,7 @@ PointFields CoarseGrainer::at(const Eigen::Vector3d& probe) const {
     f.momentum_flux.noalias() += (m * w) * v * v.transpose();
     f.weight += w;
     f.diameter_weight += p.diameter[i] * w;
+    f.volume_diameter += p.volume[i] * p.diameter[i] * w;
   });
   add_segments(frame_.contacts, contact_cells_, probe, f.contact_stress);
   add_segments(frame_.wall_contacts, wall_cells_, probe, f.wall_stress);

@@ -29,6 +29,7 @@ DerivedFields derive(const PointFields& f, double particle_density) {
   const Eigen::Matrix3d deviator = d.stress - d.pressure * Eigen::Matrix3d::Identity();
   d.shear_stress = std::sqrt(0.5 * deviator.squaredNorm());
   d.diameter = f.weight > 0.0 ? f.diameter_weight / f.weight : nan;
+  d.volume_diameter = f.phi > 0.0 ? f.volume_diameter / f.phi : nan;
   if (d.pressure > 0.0) {
     d.mu = d.shear_stress / d.pressure;
     d.inertial_number = d.shear_rate * d.diameter * std::sqrt(particle_density / d.pressure);

@@ -35,6 +35,8 @@ const std::vector<ProfileColumn>& profile_columns() {
       {"mu", "1", [](const D& d) { return d.mu; }},
       {"d", "m", [](const D& d) { return d.diameter; }},
       {"I", "1", [](const D& d) { return d.inertial_number; }},
+      // After I, so that the columns before keep their places in older files' readers.
+      {"d_volume", "m", [](const D& d) { return d.volume_diameter; }},
   };
   return columns;
 }

@@ -9,6 +9,7 @@
 
 #include "dilatant/analysis/cg_frame.hpp"
 #include "dilatant/analysis/coarse_grainer.hpp"
+#include "dilatant/analysis/derived_fields.hpp"
 #include "dilatant/analysis/lucy_kernel.hpp"
 #include "dilatant/analysis/point_fields.hpp"
 #include "dilatant/common/constants.hpp"
@@ -61,6 +62,42 @@ TEST(VolumeFraction, UniformRandomPackGivesItsVolumeFraction) {
   const double sigma_mean = sigma_one / std::sqrt(static_cast<double>(probes.size()));
   EXPECT_NEAR(mean, expected, 4.0 * sigma_mean) << "expected " << expected << " +- " << sigma_mean;
   EXPECT_GT(sigma_mean, 0.0);
+}
+
+// A random binary mixture, equal numbers of 0.6 and 1.0 mm spheres: the local mean
+// diameter counts each particle once, (0.6 + 1.0) / 2 = 0.8 mm, the volume-weighted one
+// weighs them by volume, (0.6^4 + 1.0^4) / (0.6^3 + 1.0^3) = 0.929 mm: 16 % apart.
+TEST(VolumeFraction, LocalDiametersOfABinaryMixture) {
+  const double c = 2.4e-3, length = 24e-3;
+  const double d_small = 0.6e-3, d_large = 1.0e-3;
+  const std::size_t n = 15000;
+  const io::Domain domain = box_domain(length, length, length, {1, 1, 1});
+  const CounterStreams rng(7);
+  io::Frame frame;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    add_particle(frame, {length * rng.uniform(i, 0), length * rng.uniform(i, 1), length * rng.uniform(i, 2)},
+                 {0, 0, 0}, 0.5 * (i % 2 ? d_large : d_small), 2500.0);
+  }
+  ScratchDir dir;
+  const CgFrame cg = make_cg_frame(through_file(dir.file("mixture.h5"), frame, domain), domain);
+  const CoarseGrainer grainer(cg, c);
+  std::vector<Eigen::Vector3d> probes;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) probes.emplace_back((i + 0.3) * 6e-3, (j + 0.6) * 6e-3, (k + 0.1) * 6e-3);
+  double number = 0.0, volume = 0.0;
+  for (const PointFields& f : grainer.at(probes)) {
+    const DerivedFields d = derive(f, 2500.0);
+    number += d.diameter / static_cast<double>(probes.size());
+    volume += d.volume_diameter / static_cast<double>(probes.size());
+  }
+  const double expected_volume = (std::pow(d_small, 4) + std::pow(d_large, 4)) /
+                                 (std::pow(d_small, 3) + std::pow(d_large, 3));
+  // About 80 particles under each kernel: a probe's mixture ratio scatters by ~1/sqrt(80)
+  // of the 0.2 mm half-difference (2.2e-5 m), its mean over 64 independent probes by
+  // ~3e-6 m; 1 % (8e-6 m) is over 2.5 of those and far below the 0.13 mm between the two.
+  EXPECT_NEAR(number, 0.5 * (d_small + d_large), 0.01 * number);
+  EXPECT_NEAR(volume, expected_volume, 0.01 * volume);
 }
 
 }  // namespace

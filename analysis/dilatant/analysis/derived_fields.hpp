@@ -23,7 +23,8 @@ struct DerivedFields {
   double pressure_wall = 0.0;
   double shear_stress = 0.0;  // |tau|
   double mu = 0.0;
-  double diameter = 0.0;       // CG-weighted mean particle diameter
+  double diameter = 0.0;       // CG-weighted mean particle diameter (each particle counts once)
+  double volume_diameter = 0.0;  // the same weighted by particle volume (I does not use it)
   double inertial_number = 0.0;
 };
 

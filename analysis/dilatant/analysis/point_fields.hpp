@@ -17,6 +17,7 @@ struct PointFields {
   Eigen::Matrix3d wall_stress = Eigen::Matrix3d::Zero();        // sum f_ik (x) a_ik psi_ik
   double weight = 0.0;                                          // sum W
   double diameter_weight = 0.0;                                 // sum d_i W
+  double volume_diameter = 0.0;                                 // sum V_i d_i W
 
   PointFields& operator+=(const PointFields& o) {
     phi += o.phi;
@@ -29,6 +30,7 @@ struct PointFields {
     wall_stress += o.wall_stress;
     weight += o.weight;
     diameter_weight += o.diameter_weight;
+    volume_diameter += o.volume_diameter;
     return *this;
   }
   PointFields& operator*=(double s) {
@@ -42,6 +44,7 @@ struct PointFields {
     wall_stress *= s;
     weight *= s;
     diameter_weight *= s;
+    volume_diameter *= s;
     return *this;
   }
 };
