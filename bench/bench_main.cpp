@@ -197,6 +197,7 @@ void BM_Scenario(benchmark::State& state, std::string name) {
   state.counters["particle_steps_per_second"] = Counter(steps * n, Counter::kIsRate);
   state.counters["steps_per_second"] = Counter(steps, Counter::kIsRate);
   state.counters["particles"] = n;
+  state.counters["pairs_per_particle"] = static_cast<double>(sim->neighbors().pair_count()) / n;  // list slots
   state.counters["contacts_per_particle"] = bench::contacts_per_particle(*sim);
   state.counters["wall_contacts_per_particle"] = static_cast<double>(sim->wall_contact_records().size()) / n;
   state.counters["bytes_per_particle"] =

@@ -185,9 +185,9 @@ def budget(runs, states):
     worst = 0.0
     for r in runs:
         ph = r["phases"]
-        worst += r["particles"] * (ph.spin_max + ph.record) / r["timestep"] / rate
+        worst += r["particles"] * (ph.spin_max + ph.record + (ph.slide_max or 0)) / r["timestep"] / rate
     return ["Median measured throughput per run: %.3g particle-steps/s (1 thread per run). Worst case "
-            "(every run waiting its full spin-up limit) for all %d runs: %.0f core-s, i.e. %.0f min on 2 cores "
+            "(every run waiting its full spin-up limit and moving its recording on to its limit) for all %d runs: %.0f core-s, i.e. %.0f min on 2 cores "
             "with 2 runs at a time (hopper settling, analysis and load from other processes not included)." % (
                 rate, len(runs), worst, worst / 2 / 60)]
 
@@ -217,7 +217,7 @@ def block_fits_tables(block_fits):
     return fits, runs
 
 
-def write(out, runs, states, timings, doc_dir, quick=False, profile=None, block_fits=None):
+def write(out, runs, states, timings, doc_dir, quick=False, profile=None, block_fits=None, conventions=None):
     an = os.path.join(out, "analysis")
     fits = _load(os.path.join(an, "shear", "fits.json"))
     shear_profiles = _profiles(os.path.join(an, "shear", "profiles.csv"))
@@ -258,6 +258,14 @@ def write(out, runs, states, timings, doc_dir, quick=False, profile=None, block_
             sensitivity.table(os.path.join(an, "shear", "profiles.csv")),
             "The default convention: gdot = sqrt(gdot_ab gdot_ab / 2) with gdot_ab = dV_a/dr_b + dV_b/dr_a "
             "(simple shear: gdot), mu = sqrt(tau_ab tau_ab / 2) / P (docs/analysis.md).")
+    from pipeline import conventions as conventions_module  # noqa: E402
+
+    section("Conventions the study leaves open (shear cells, stored per-frame profiles)",
+            conventions_module.markdown(conventions or []),
+            "The fits under each candidate reading of the study's protocol (pipeline/conventions.py): the "
+            "averaging order (the study: \"the values at each position were subsequently averaged over 200 "
+            "time steps\"), the diameter in I (\"the local particle diameter\"), the range of the fit. "
+            "The study: phi_c 0.592, A 0.127, mu_s 0.374.")
     section("Hooke vs Hertz (shear cell with gravity)",
             comparison_table(an, "hertz", "gravity_hooke", "gravity_hertz", "Hooke", "Hertz"))
     section("Initial velocity of the shear cell with gravity",

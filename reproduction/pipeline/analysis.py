@@ -6,7 +6,7 @@ import subprocess
 import sys
 import time
 
-from . import profile_fits, runs as runlist, store
+from . import conventions, profile_fits, runs as runlist, store
 
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -144,7 +144,8 @@ def report(profile, runs, work, results, docdir, log=print):
         b = store.load_json(os.path.join(results, "fits", g + ".json"))
         if b:
             block_fits[g] = b
+    shear = [r["name"] for r in runs if r["group"] == "shear"]
     report_module.write(work, runs, states, timings, docdir, quick=profile == "quick", profile=profile,
-                        block_fits=block_fits)
+                        block_fits=block_fits, conventions=conventions.table_rows(shear, results))
     log("report: %s/report.md%s" % (work, (", FAILED: " + ", ".join(failed)) if failed else ""))
     return 1 if failed else 0

@@ -246,9 +246,9 @@ class Run:
         steps = int(round(t_end / self.timestep()))
         wall = st["wall_spinup"] + st["wall_record"]
         kept = {c: d for c, d in det.items() if "_slab_" not in c or not d["ok"]}
-        if not ok:
-            # Drifting still: its last checkpoint stays stored, so that the run can be
-            # continued (campaign.py reopen) instead of spun up again.
+        if not ok and self.ph.slide is not None:
+            # Drifting still after its slides: its last checkpoint stays stored, so that
+            # the run can be continued (campaign.py reopen) instead of spun up again.
             store.save_checkpoint(self.work, self.results, store.FINAL_CHECKPOINT)
         st.update(phase="done", t_end=t_end, record_check=dict(ok=ok, failing=steady.failing(det), details=kept),
                   autocorr_time=acf, mean_phi_se=se, frames_recorded=self.ph.frames(t_end - st["t_steady"]),

@@ -98,11 +98,22 @@ def append_frame_profiles(results, rows_by_frame):
     if not rows_by_frame:
         return
     path = os.path.join(results, "frame_profiles.csv.gz")
-    new = not os.path.exists(path)
+    stored = None
+    if os.path.exists(path):
+        with gzip.open(path, "rt") as f:
+            stored = f.readline().strip().split(",")[1:]
     buf = io.StringIO()
     for k, (t, header, rows) in enumerate(rows_by_frame):
-        if new and k == 0:
+        if stored is None:
+            stored = header.split(",")
             buf.write("frame_time," + header + "\n")
+        names = header.split(",")
+        if names != stored:
+            # A run continued by a build whose analysis writes other columns: its rows
+            # in the file's columns (a column new to it is left out, a missing one empty).
+            where = {h: q for q, h in enumerate(names)}
+            rows = [",".join(v[where[h]] if h in where else "" for h in stored)
+                    for v in (r.split(",") for r in rows)]
         for r in rows:
             buf.write("%.9g,%s\n" % (t, r))
     with gzip.open(path, "at", compresslevel=9) as f:

@@ -14,7 +14,7 @@ import numpy as np
 
 REPRO = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "reproduction")
 sys.path.insert(0, REPRO)
-from pipeline import profile_fits, runs, simulate, steady, store  # noqa: E402
+from pipeline import conventions, profile_fits, runs, simulate, steady, store  # noqa: E402
 
 
 def ar1(n, rho, seed):
@@ -82,6 +82,58 @@ class SlidingRecording(unittest.TestCase):
             self.assertEqual(list(t), [1.2, 1.3])
             self.assertEqual(a.shape, (2, 3, len(profile_fits.FIELDS)))
             self.assertAlmostEqual(a[0, 2, 0], 3.2)
+
+
+class Conventions(unittest.TestCase):
+    def test_each_diameter_convention_rescales_A_as_it_rescales_I(self):
+        # Two synthetic shear cells on phi = 0.59 - 0.13 I with the local mean d 1.1 d_m:
+        # the default fit gives A = 0.13; with d_m in I (I / 1.1) A = 0.143; with the size
+        # distribution's E[d^4]/E[d^3] = 1.0388 d_m, A = 0.13 x 1.1 / 1.0388.
+        F = profile_fits.FIELDS
+        dm, rho = 8e-4, 2500.0
+        with tempfile.TemporaryDirectory() as d:
+            for run, gdots in (("a", (2.0, 5.0, 10.0)), ("b", (20.0, 40.0, 80.0))):
+                os.makedirs(os.path.join(d, run))
+                with open(os.path.join(d, run, "config.toml"), "w") as f:
+                    f.write("[particles]\nmean_diameter = %r\ndiameter_min_ratio = 0.8\ndiameter_max_ratio = 1.2\n"
+                            "[material]\ndensity = %r\n" % (dm, rho))
+                store.save_json(os.path.join(d, run, "state.json"), dict(t_steady=0.0))
+                rows = []
+                for p, g in enumerate(gdots):
+                    P = 100.0
+                    I = g * 1.1 * dm * math.sqrt(rho / P)
+                    v = dict.fromkeys(F, 0.0)
+                    v.update(phi=0.59 - 0.13 * I, d=1.1 * dm, sigma_xx=P, sigma_yy=P, sigma_zz=P, sigma_xz=0.4 * P,
+                             dvx_dz=g)
+                    rows.append(",".join([run, str(p), "0", "0", "0"] + ["%.17g" % v[k] for k in F]))
+                header = "series,position,x,y,z," + ",".join(F)
+                store.append_frame_profiles(os.path.join(d, run), [(t, header, rows) for t in (0.1, 0.2)])
+            got = {(r["averaging"], r["diameter"], r["fit_range"]): r for r in conventions.table_rows(["a", "b"], d)}
+        fields, per_frame = conventions.AVERAGING[0][1], conventions.AVERAGING[1][1]
+        local, nominal, dist = (dict(conventions.DIAMETER)[k] for k in ("local", "nominal", "distribution"))
+        self.assertAlmostEqual(got[(fields, local, "all")]["A"], 0.13, places=9)
+        self.assertAlmostEqual(got[(per_frame, local, "all")]["A"], 0.13, places=9)
+        self.assertAlmostEqual(got[(fields, nominal, "all")]["A"], 0.143, places=9)
+        self.assertAlmostEqual(got[(fields, dist, "all")]["A"], 0.143 / conventions.volume_weighted_mean(0.8, 1.2),
+                               places=9)
+        self.assertAlmostEqual(got[(fields, local, "all")]["phi_c"], 0.59, places=9)
+        self.assertEqual(got[(fields, local, "I >= 0.01")]["points"], 5)  # the slowest point has I = 0.0088
+        # No frame stored d_volume: no volume-weighted row.
+        self.assertFalse(any(k[1] == dict(conventions.DIAMETER)["volume"] for k in got))
+
+
+class StoredFrameProfiles(unittest.TestCase):
+    def test_rows_of_another_column_set_join_the_file_in_its_columns(self):
+        # A run begun by a build without d_volume and continued by one that writes it
+        # (or the other way round): one header, every row in its columns.
+        with tempfile.TemporaryDirectory() as d:
+            store.append_frame_profiles(d, [(0.1, "series,position,phi,d", ["a,0,0.5,0.001", "a,1,0.6,0.002"])])
+            store.append_frame_profiles(d, [(0.2, "series,position,phi,d,d_volume", ["a,0,0.51,0.0011,0.0012"])])
+            store.append_frame_profiles(d, [(0.3, "series,position,d,phi", ["a,0,0.0013,0.52"])])
+            header, rows = store.read_frame_profiles(os.path.join(d, "frame_profiles.csv.gz"))
+            self.assertEqual(header, ["frame_time", "series", "position", "phi", "d"])
+            self.assertEqual(rows, [["0.1", "a", "0", "0.5", "0.001"], ["0.1", "a", "1", "0.6", "0.002"],
+                                    ["0.2", "a", "0", "0.51", "0.0011"], ["0.3", "a", "0", "0.52", "0.0013"]])
 
 
 class Reopen(unittest.TestCase):
