@@ -7,6 +7,7 @@ add_library(dilatant_scenarios STATIC
   lammps_data.cpp
   lammps_dump.cpp
   packing.cpp
+  size_distribution.cpp
   stop_request.cpp
   sheared_bed.cpp)
 target_include_directories(dilatant_scenarios PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

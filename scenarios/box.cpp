@@ -84,7 +84,7 @@ class Box : public Scenario {
                         millimetres(width) + " (largest diameter + skin); at most " + std::to_string(allowed) +
                         " for " + std::to_string(run.count) + " particles: shrink the box");
     const double phi = static_cast<double>(run.count) * pi / 6 *
-                       mean_diameter_cubed(run.diameter_min, run.diameter_max) / (l.x * l.y * l.z);
+                       mean_diameter_cubed(run) / (l.x * l.y * l.z);
     if (phi > 0.25)
       throw ConfigError(c.describe("particles.count") + "would fill the box to a volume fraction of " +
                         std::to_string(phi) + "; random insertion needs <= 0.25: enlarge the box or import a packing");
@@ -102,6 +102,7 @@ class Box : public Scenario {
       ins.count = run.count;
       ins.diameter_min = run.diameter_min;
       ins.diameter_max = run.diameter_max;
+      ins.distribution = run.size_distribution;
       ins.seed = run.seed;
       s.particles = insert_random({s.domain.lo, s.domain.hi}, s.domain, ins);
     } else {

@@ -91,7 +91,7 @@ class Hopper : public Scenario {
   }
 
   static double solid_volume(const RunParameters& run) {
-    return static_cast<double>(run.count) * pi / 6 * mean_diameter_cubed(run.diameter_min, run.diameter_max);
+    return static_cast<double>(run.count) * pi / 6 * mean_diameter_cubed(run);
   }
 
   void check(const Config& c, const RunParameters& run) const override {
@@ -181,6 +181,7 @@ class Hopper : public Scenario {
     ins.count = run.count;
     ins.diameter_min = run.diameter_min;
     ins.diameter_max = run.diameter_max;
+    ins.distribution = run.size_distribution;
     ins.seed = run.seed;
     const double cos_angle = 1 / std::sqrt(1 + h.tan_angle * h.tan_angle);
     ins.accept = [&](const Vec3d& x, double r) { return std::abs(x.x) <= h.half_width(x.z) - r / cos_angle; };

@@ -91,7 +91,7 @@ std::vector<ParticleInit> insert_random(const InsertionRegion& region, const Dom
   out.reserve(spec.count);
   uint64_t counter = 0;
   for (std::size_t n = 0; n < spec.count; ++n) {
-    const double r = 0.5 * rng.uniform(counter++, spec.diameter_min, spec.diameter_max);
+    const double r = 0.5 * diameter_at(rng.uniform(counter++), spec.diameter_min, spec.diameter_max, spec.distribution);
     // On a periodic axis the whole period is available; on a bounded one the sphere must fit.
     const double lo[3] = {region.lo.x, region.lo.y, region.lo.z}, hi[3] = {region.hi.x, region.hi.y, region.hi.z};
     double a[3], b[3];

@@ -46,7 +46,7 @@ class ParticleWallCell : public Scenario {
         throw ConfigError(c.describe(p + axis) + "the periodic cell must be at least 4 largest diameters (" +
                           millimetres(4 * run.diameter_max) + ") long");
     // Height of the packed bed (volume fraction ~0.6) against the two wall layers.
-    const double v_mean = pi / 6 * mean_diameter_cubed(run.diameter_min, run.diameter_max);
+    const double v_mean = pi / 6 * mean_diameter_cubed(run);
     const double area = q.length_x * q.length_y;
     const double height = static_cast<double>(run.count) * v_mean / (0.6 * area);
     const double walls = 2 * q.wall_thickness * run.mean_diameter;
@@ -79,6 +79,7 @@ class ParticleWallCell : public Scenario {
     spec.mean_diameter = run.mean_diameter;
     spec.diameter_min = run.diameter_min;
     spec.diameter_max = run.diameter_max;
+    spec.distribution = run.size_distribution;
     spec.settle_gravity = q.settle_gravity;
     spec.settle_max_time = q.settle_max_time;
     spec.settle_limit_key = name() + ".settle_max_time";

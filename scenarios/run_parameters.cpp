@@ -36,9 +36,12 @@ void add_common_keys(Config& c) {
 
   c.add_integer("particles.count", 7400, "particles in total, wall particles included", Range::closed(1, 1e9));
   c.add_real("particles.mean_diameter", 0.8e-3, "m", "mean particle diameter d_m", Range::positive());
-  c.add_real("particles.diameter_min_ratio", 0.8, "1", "smallest diameter / d_m (uniform by number)",
-             Range{0, 1, true, false});
+  c.add_real("particles.diameter_min_ratio", 0.8, "1", "smallest diameter / d_m", Range{0, 1, true, false});
   c.add_real("particles.diameter_max_ratio", 1.2, "1", "largest diameter / d_m", Range::closed(1, 10));
+  c.add_text("particles.size_distribution", "number",
+             "diameters uniform by number (each equally likely) or by mass (each carries the same mass, "
+             "as LIGGGHTS weighs distributions)",
+             {"number", "mass"});
 
   c.add_real("material.density", 2500, "kg/m^3", "particle density rho_s", Range::positive());
   c.add_real("material.youngs_modulus", 1e9, "Pa", "Young's modulus", Range::positive());
@@ -66,11 +69,6 @@ void add_common_keys(Config& c) {
   c.add_real("numerics.timestep", 1e-6, "s", "timestep", Range::positive());
   c.add_real("numerics.skin", 1e-4, "m", "neighbour-list skin", Range::positive());
   c.add_bool("numerics.use_simd", true, "SIMD pair kernel (false: the scalar reference)");
-}
-
-double mean_diameter_cubed(double a, double b) {
-  if (b <= a) return a * a * a;
-  return (b * b * b * b - a * a * a * a) / (4 * (b - a));
 }
 
 double contact_duration(const Material& m, const ContactSettings& s, ContactModel model, double d,
@@ -114,6 +112,7 @@ RunParameters derive_run_parameters(const Config& c) {
   p.mean_diameter = c.real("particles.mean_diameter");
   p.diameter_min = p.mean_diameter * c.real("particles.diameter_min_ratio");
   p.diameter_max = p.mean_diameter * c.real("particles.diameter_max_ratio");
+  p.size_distribution = size_distribution_from_name(c.text("particles.size_distribution"));
   p.count = static_cast<std::size_t>(c.integer("particles.count"));
   p.seed = static_cast<uint64_t>(c.integer("run.seed"));
 

@@ -19,15 +19,11 @@
 
 namespace dilatant {
 
-namespace {
-double mean_cube(double a, double b) { return (b * b * b * b - a * a * a * a) / (4 * (b - a)); }
-}  // namespace
-
 ShearedBed settle_sheared_bed(const ShearedBedSpec& spec) {
   const bool explicit_range = spec.diameter_min > 0 && spec.diameter_max > 0;
   const double dmin = explicit_range ? spec.diameter_min : spec.mean_diameter * (1 - spec.diameter_spread);
   const double dmax = explicit_range ? spec.diameter_max : spec.mean_diameter * (1 + spec.diameter_spread);
-  const double v_mean = pi / 6 * mean_cube(dmin, dmax);
+  const double v_mean = pi / 6 * mean_diameter_cubed(dmin, dmax, spec.distribution);
   const double area = spec.length_x * spec.length_y;
   const double h_insert = static_cast<double>(spec.count) * v_mean / (spec.insert_fraction * area);
 
@@ -39,6 +35,7 @@ ShearedBed settle_sheared_bed(const ShearedBedSpec& spec) {
   ins.count = spec.count;
   ins.diameter_min = dmin;
   ins.diameter_max = dmax;
+  ins.distribution = spec.distribution;
   ins.seed = spec.seed;
   auto inserted = insert_random({{0, 0, 0}, {spec.length_x, spec.length_y, h_insert}}, settle_box, ins);
   // Instead of a free fall of the whole height (about 40 ms under 100 m/s^2 for the

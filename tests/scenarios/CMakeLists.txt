@@ -5,7 +5,7 @@ set(scenario_executables dilatant-shear-cell dilatant-shear-cell-gravity dilatan
 add_executable(scenario_tests config_test.cpp executables_test.cpp restart_test.cpp lammps_data_test.cpp
                               liggghts_roundtrip_test.cpp slab_profiles_test.cpp disk_full_test.cpp
                               malformed_input_test.cpp resume_safety_test.cpp bed_test.cpp
-                              write_failure_test.cpp text_number_test.cpp)
+                              write_failure_test.cpp text_number_test.cpp size_distribution_test.cpp)
 target_link_libraries(scenario_tests PRIVATE dilatant_scenario_runner GTest::gtest_main dilatant_warnings)
 target_include_directories(scenario_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(scenario_tests ${scenario_executables} dilatant-analyze)

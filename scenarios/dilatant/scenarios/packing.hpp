@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dilatant/engine/simulation.hpp"
+#include "dilatant/scenarios/size_distribution.hpp"
 
 namespace dilatant {
 
@@ -16,7 +17,8 @@ struct InsertionRegion {
 struct InsertionSpec {
   std::size_t count = 0;
   double diameter_min = 0.64e-3;  // m
-  double diameter_max = 0.96e-3;  // m; diameters uniform by number in [min, max]
+  double diameter_max = 0.96e-3;  // m
+  SizeDistribution distribution = SizeDistribution::by_number;  // of the diameters in [min, max]
   uint64_t seed = 1;
   int64_t first_id = 0;
   int material = 0;

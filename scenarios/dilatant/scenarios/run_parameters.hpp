@@ -6,6 +6,7 @@
 
 #include "dilatant/engine/simulation.hpp"
 #include "dilatant/config/config.hpp"
+#include "dilatant/scenarios/size_distribution.hpp"
 
 namespace dilatant {
 
@@ -17,6 +18,7 @@ struct RunParameters {
   SimulationSettings settings;  // gravity is the scenario's
   double mean_diameter = 0;     // m
   double diameter_min = 0, diameter_max = 0;  // m
+  SizeDistribution size_distribution = SizeDistribution::by_number;
   std::size_t count = 0;
   uint64_t seed = 1;
   int64_t end_step = 0;         // the run stops after this step (total, over restarts)
@@ -34,7 +36,9 @@ RunParameters derive_run_parameters(const Config& config);
 double contact_duration(const Material& m, const ContactSettings& s, ContactModel model, double diameter,
                         double impact_velocity);
 
-/// Mean of d^3 for diameters uniform in [a, b]: the mean particle volume is pi/6 of it.
-double mean_diameter_cubed(double a, double b);
+/// Mean of d^3 of the run's diameters: the mean particle volume is pi/6 of it.
+inline double mean_diameter_cubed(const RunParameters& run) {
+  return mean_diameter_cubed(run.diameter_min, run.diameter_max, run.size_distribution);
+}
 
 }  // namespace dilatant

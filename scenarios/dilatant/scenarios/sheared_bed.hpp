@@ -26,6 +26,7 @@ struct ShearedBedSpec {
   double diameter_spread = 0.2;    // diameters uniform in mean*(1 -+ spread)
   double diameter_min = 0;         // m; when both are > 0 they replace mean*(1 -+ spread)
   double diameter_max = 0;         // m
+  SizeDistribution distribution = SizeDistribution::by_number;
   double timestep = 1e-6;          // s, of the settling run
   double settle_gravity = 100.0;   // m/s^2, only to settle fast; the bed has none after
   double insert_fraction = 0.25;   // volume fraction of the random insertion (it jams near 0.35)
