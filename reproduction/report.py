@@ -217,7 +217,8 @@ def block_fits_tables(block_fits):
     return fits, runs
 
 
-def write(out, runs, states, timings, doc_dir, quick=False, profile=None, block_fits=None, conventions=None):
+def write(out, runs, states, timings, doc_dir, quick=False, profile=None, block_fits=None, conventions=None,
+          distributions=None):
     an = os.path.join(out, "analysis")
     fits = _load(os.path.join(an, "shear", "fits.json"))
     shear_profiles = _profiles(os.path.join(an, "shear", "profiles.csv"))
@@ -266,6 +267,11 @@ def write(out, runs, states, timings, doc_dir, quick=False, profile=None, block_
             "averaging order (the study: \"the values at each position were subsequently averaged over 200 "
             "time steps\"), the diameter in I (\"the local particle diameter\"), the range of the fit. "
             "The study: phi_c 0.592, A 0.127, mu_s 0.374.")
+    section("Diameters uniform by mass instead of by number (twin shear cells at 100 Pa)",
+            conventions_module.distribution_markdown(distributions or []),
+            "The same cells, walls and Vw with particles.size_distribution = mass (every diameter carrying "
+            "the same mass, as LIGGGHTS weighs its particle distributions; the study does not say which): "
+            "the fit of each pair of runs, default conventions.")
     section("Hooke vs Hertz (shear cell with gravity)",
             comparison_table(an, "hertz", "gravity_hooke", "gravity_hertz", "Hooke", "Hertz"))
     section("Initial velocity of the shear cell with gravity",

@@ -18,6 +18,7 @@ GROUPS = {
     "hertz": ["gravity_hooke", "gravity_hertz"],
     "start": ["gravity_hooke", "gravity_hooke_linear"],
     "hopper": ["hopper"],
+    "mass": None,  # the shear cells with diameters uniform by mass and their twins by number
 }
 
 
@@ -28,6 +29,8 @@ BLOCK_FIT_GROUPS = ["shear", "other", "hopper"]
 def group_runs(group, runs):
     if group in ("shear", "shear_first_half", "shear_second_half"):
         return [r["name"] for r in runs if r["group"] == "shear"]
+    if group == "mass":
+        return [n for r in runs if r["group"] == "mass" for n in (r["twin"], r["name"])]
     return list(GROUPS[group])
 
 
@@ -146,6 +149,8 @@ def report(profile, runs, work, results, docdir, log=print):
             block_fits[g] = b
     shear = [r["name"] for r in runs if r["group"] == "shear"]
     report_module.write(work, runs, states, timings, docdir, quick=profile == "quick", profile=profile,
-                        block_fits=block_fits, conventions=conventions.table_rows(shear, results))
+                        block_fits=block_fits, conventions=conventions.table_rows(shear, results),
+                        distributions=conventions.distribution_rows(
+                            [(r["twin"], r["name"]) for r in runs if r["group"] == "mass"], results))
     log("report: %s/report.md%s" % (work, (", FAILED: " + ", ".join(failed)) if failed else ""))
     return 1 if failed else 0

@@ -125,3 +125,32 @@ def markdown(rows):
             "%.2f" % ratio if ratio is not None and math.isfinite(ratio) else "-", g(r, "mu_s", "%.4f"),
             g(r, "I_0", "%.3g"), g(r, "mu_2", "%.3g")))
     return lines
+
+
+def distribution_rows(pairs, results):
+    """The twin shear cells (by-number name, by-mass name): per run its mean phi and I
+    over positions, and per distribution the phi(I) and mu(I) fit of its runs pooled."""
+    rows = []
+    for label, names in (("by number", [a for a, _ in pairs]), ("by mass", [b for _, b in pairs])):
+        data = [r for r in (_run_data(results, n) for n in names) if len(r[0])]
+        if len(data) < len(names):
+            continue  # a run without recorded frames yet
+        pts = [_points(frames, rho, "fields") for frames, _, _, _, rho in data]
+        phi, I, mu = (np.concatenate([p[q] for p in pts]) for q in range(3))
+        fit = {}
+        for part in (profile_fits.fit_phi(I, phi), profile_fits.fit_mu(I, mu)):
+            fit.update(part or {})
+        per_run = ", ".join("%s: phi %.4f at I %.3g" % (n, float(np.nanmean(p[0])), float(np.nanmean(p[1])))
+                            for n, p in zip(names, pts))
+        rows.append(dict(distribution=label, runs=per_run, **fit))
+    return rows
+
+
+def distribution_markdown(rows):
+    if not rows:
+        return []
+    lines = ["| diameters uniform | runs (mean over positions) | phi_c | A | mu_s |", "|---|---|---:|---:|---:|"]
+    for r in rows:
+        lines.append("| %s | %s | %.4f | %.4f | %.4f |" % (r["distribution"], r["runs"], r.get("phi_c", math.nan),
+                                                           r.get("A", math.nan), r.get("mu_s", math.nan)))
+    return lines

@@ -82,6 +82,9 @@ STUDY_GRAVITY = Phases(chunk=0.1, window=2.0, spin_min=2.0, spin_max=40.0, recor
 STUDY_CHUTE = Phases(chunk=0.1, window=2.0, spin_min=2.0, spin_max=20.0, record=20.0, frame_every=0.1, **SLIDE)
 STUDY_HOPPER = Phases(chunk=0.1, window=2.0, spin_min=1.0, spin_max=10.0, record=20.0, frame_every=0.1, **SLIDE)
 
+# The shear cells (at 100 Pa) run a second time with diameters uniform by mass instead
+# of by number (particles.size_distribution): a candidate cause of the study's smaller A.
+MASS_TWIN_I = {"quick": [0.02, 0.3], "short": [0.03, 0.15], "study": [0.03, 0.15]}
 I_TARGETS = {"quick": [0.02, 0.3], "short": [0.005, 0.01, 0.03, 0.08, 0.15, 0.3],
              # The measured I comes out 1.5-1.9 I* at the top (docs/reproduction.md): 0.5
              # makes sure the measured I passes 0.5.
@@ -164,6 +167,12 @@ def campaign(profile, defaults):
         # short: 20000 particles into 120 mm walls (a head of > 10 outlet widths, the Beverloo regime)
         hs = {"particles.count": 20000, "hopper.wall_height": 0.12}
     runs.append(_run("hopper", "dilatant-hopper", "hopper", "hopper", hs, hop_ph, hop_checks, threads=2))
+    shear = by_name(runs)
+    for I in MASS_TWIN_I[profile]:
+        twin = shear["shear_P100_I%.3f" % I]
+        runs.append(_run("mass_P100_I%.3f" % I, twin["exe"], "cell", "mass",
+                         dict(twin["sets"], **{"particles.size_distribution": "mass"}), cell_ph, cell_checks,
+                         target_I=I, Pw=twin["Pw"], Vw=twin["Vw"], twin=twin["name"]))
     if study:
         # A series row every 10 ms (wall stresses averaged over it): a minute of a run is
         # 6000 rows, which keeps the stored series and checkpoints small
@@ -183,8 +192,8 @@ def _start_order(targets):
     def key(r):
         if r["name"] in first:
             return (0, first.index(r["name"]), "")
-        if r["group"] == "shear":
-            return (1 if r["target_I"] == mid else 3, 0, r["name"])
+        if r["group"] in ("shear", "mass"):
+            return (1 if r["target_I"] == mid and r["group"] == "shear" else 3, 0, r["name"])
         return ({"gravity_hertz": 2, "gravity_hooke_linear": 2, "hopper": 4}[r["name"]], 0, r["name"])
 
     return key

@@ -30,8 +30,8 @@ if fresh:
     print("FAILED: " + "; ".join(failures) if failures else "fresh clone: report from the stored results")
     sys.exit(1 if failures else 0)
 runs = sorted(os.path.basename(os.path.dirname(p)) for p in glob.glob(os.path.join(results, "*", "state.json")))
-if len(runs) != 9:
-    failures.append("%d runs stored, expected the quick profile's 9" % len(runs))
+if len(runs) != 11:
+    failures.append("%d runs stored, expected the quick profile's 11" % len(runs))
 for r in runs:
     d = os.path.join(results, r)
     for f in ("done.json", "series.csv.gz", "frame_profiles.csv.gz", "config.toml"):
@@ -43,7 +43,7 @@ stored = [os.path.join(dp, f) for dp, _, fs in os.walk(results) for f in fs]
 if any(f.endswith(".h5") for f in stored):
     failures.append("a frame file among the stored results")
 size = sum(os.path.getsize(f) for f in stored)
-if size > 2e6:  # ~1 MB measured: 9 runs x (10 frames of profiles + series)
+if size > 2e6:  # ~1.2 MB measured: 11 runs x (10 frames of profiles + series)
     failures.append("stored results %.1f MB, more than 2 MB" % (size / 1e6))
 with open(os.path.join(work, "analysis", "shear", "fits.json")) as f:
     cpp = json.load(f)
