@@ -1,6 +1,7 @@
 #include "dilatant/engine/pair_contacts.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 #include <type_traits>
 
@@ -51,12 +52,16 @@ constexpr std::size_t slot_chunk = 4096;
 struct TaskScratch {
   AlignedVector<int32_t> slot, i, j, separated, started;
   AlignedVector<double> dx, dy, dz, rsq, ri, rj;
+  // Where each contact's state is read (PairStateView::source, plain).
+  AlignedVector<int32_t> source;
+  AlignedVector<uint8_t> plain;
   // The task's particle sums, one 64-byte line per particle (force, torque, padding):
   // a contact's six additions to one particle touch one cache line, not six arrays.
   AlignedVector<double> sums;
   void reserve(std::size_t n, std::size_t particles) {
     if (slot.size() < n) {
-      for (auto* v : {&slot, &i, &j, &separated, &started}) v->resize(n);
+      for (auto* v : {&slot, &i, &j, &separated, &started, &source}) v->resize(n);
+      plain.resize(n / simd::width + 1);
       for (auto* v : {&dx, &dy, &dz, &rsq, &ri, &rj}) v->resize(n);
     }
     if (sums.size() < 8 * particles) sums.resize(8 * particles);
@@ -85,6 +90,46 @@ void size_for_slots(V& v, std::size_t n) {
   v.resize(n);
 }
 
+// Where this pass's `count` contacts find their state (PairStateView::source, plain):
+// the previous table's old_slot[0, old_count) less the separated slots, with the
+// started ones (source -1) merged in, all in slot order. Between those events the
+// sources are runs of consecutive entries. gone(o) is called for each separated entry o.
+template <class Gone>
+void contact_sources(const int32_t* old_slot, std::size_t old_count, const int32_t* separated,
+                     std::size_t separated_count, const int32_t* started, std::size_t started_count, std::size_t count,
+                     int32_t* source, uint8_t* plain, const Gone& gone) {
+  constexpr int32_t none = std::numeric_limits<int32_t>::max();
+  std::size_t o = 0, c = 0, d = 0, b = 0;
+  for (;;) {
+    const int32_t leaving = d < separated_count ? separated[d] : none;
+    const int32_t joining = b < started_count ? started[b] : none;
+    const int32_t next = std::min(leaving, joining);
+    // The unchanged contacts before the next event.
+    const std::size_t run = next == none ? old_count - o
+                                         : static_cast<std::size_t>(
+                                               std::lower_bound(old_slot + o, old_slot + old_count, next) - (old_slot + o));
+    for (std::size_t q = 0; q < run; ++q) source[c + q] = static_cast<int32_t>(o + q);
+    o += run, c += run;
+    if (next == none) break;
+    if (next == leaving) {  // old_slot[o] == leaving
+      gone(o);
+      ++o, ++d;
+    } else {  // the contact c starts now
+      source[c++] = -1;
+      ++b;
+    }
+  }
+  // A batch is plain when its sources are consecutive (a started contact, -1, and a
+  // separated one between two entries could fake that: they are cleared).
+  constexpr std::size_t lanes = simd::width;
+  for (std::size_t q = 0; q * lanes + lanes <= count; ++q) {
+    const int32_t first = source[q * lanes];
+    plain[q] = first >= 0 && source[q * lanes + lanes - 1] == first + static_cast<int32_t>(lanes) - 1;
+  }
+  for (std::size_t q = 0; q < count; ++q)
+    if (source[q] < 0) plain[q / lanes] = 0;
+}
+
 }  // namespace
 
 void PairContacts::set_law_constants(std::size_t k, const NeighborList& nl, const ParticleStore& p,
@@ -101,6 +146,7 @@ void PairContacts::set_law_constants(std::size_t k, const NeighborList& nl, cons
 }
 
 int PairContacts::size_state(std::size_t n, const ForceSettings& s) {
+  table_begin_.clear(), table_count_.clear();  // a new list: the next pass reads the slots
   // Sized without copying or zeroing (the caller sets every slot).
   for (auto* v : {&shear_x_, &shear_y_, &shear_z_, &force_x_, &force_y_, &force_z_}) size_for_slots(*v, n);
   two_sided_ = s.two_sided_periodic_pairs;
@@ -199,20 +245,24 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
                            const ParticleRows& rows, const MinimumImage& box, const ForceSettings& s, bool update_history, bool record_forces,
                            Scheduler& sched, const std::function<void(std::size_t task)>& task_done) {
   const PairParticleView pv = particle_view(p, rows);
-  PairStateView sv{};
-  for (int c = 0; c < max_pair_constants; ++c) sv.constants[c] = constants_[c].data();
-  sv.friction = material_count_ > 1 ? friction_.data() : nullptr;
-  sv.uniform_friction = materials_.empty() ? 0.0 : materials_.front().friction;
-  sv.shear_x = shear_x_.data(), sv.shear_y = shear_y_.data(), sv.shear_z = shear_z_.data();
-  // Null unless two-sided: then the kernel evaluates every pair once (pair_kernel.hpp).
-  sv.shear_jx = two_sided_ ? shear_jx_.data() : nullptr;
-  sv.shear_jy = two_sided_ ? shear_jy_.data() : nullptr;
-  sv.shear_jz = two_sided_ ? shear_jz_.data() : nullptr;
   const bool zero_separated = s.contact.history == HistoryMode::zero_on_separation;
   const bool two_sided = two_sided_;
   const std::size_t tasks = plan.task_count();
   const int32_t *li = nl.i(), *lj = nl.j(), *column_of_slot = nl.column_of_slot();
   std::vector<int64_t> too_deep(tasks, -1);
+  const int constant_count =
+      with_contact_law(s.model, [](auto law) { return static_cast<int>(decltype(law)::constant_count); });
+
+  // The previous pass's table, if it was made for this list and plan.
+  bool have_table = table_begin_.size() == tasks;
+  for (std::size_t t = 0; have_table && t < tasks; ++t) have_table = table_begin_[t] == nl.row_begin(plan.task_begin(t));
+  const ContactTable& old = table_[current_];
+  ContactTable& fresh = table_[1 - current_];
+  const std::size_t table_size = nl.pair_count() + 8;  // + 8: whole batches may be read past a task's last
+  size_for_slots(fresh.slot, table_size);
+  for (auto& v : fresh.shear) size_for_slots(v, table_size);
+  for (int q = 0; q < max_pair_constants; ++q) size_for_slots(fresh.constants[q], q < constant_count ? table_size : 0);
+  std::vector<std::size_t> begin_of(tasks), count_of(tasks);
 
   with_contact_law(s.model, [&](auto law) {
     using Law = decltype(law);
@@ -230,13 +280,60 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
                      : find_touching<false>(pv, box, li, lj, sa, sb, flag_.data(), t, w.separated.data(), separated,
                                             w.started.data(), started);
       for (std::size_t q = 0; q < started; ++q) set_law_constants(static_cast<std::size_t>(w.started[q]), nl, p, s);
+      // A separated pair's history goes back to its slot: zero, or (LIGGGHTS's history
+      // kept until the rebuild, or a pass that does not advance histories) as it was.
+      const bool zero = zero_separated && update_history;
+      auto to_slot = [&](std::size_t k, double hx, double hy, double hz) {
+        shear_x_[k] = zero ? 0.0 : hx, shear_y_[k] = zero ? 0.0 : hy, shear_z_[k] = zero ? 0.0 : hz;
+        if (zero && two_sided_) shear_jx_[k] = shear_jy_[k] = shear_jz_[k] = 0;
+      };
       for (std::size_t q = 0; q < separated; ++q) {
         const auto k = static_cast<std::size_t>(w.separated[q]);
         j_side_[static_cast<std::size_t>(column_of_slot[k])] = JSide{};
-        if (zero_separated && update_history)
-          shear_x_[k] = shear_y_[k] = shear_z_[k] = 0;
-        if (zero_separated && update_history && two_sided_) shear_jx_[k] = shear_jy_[k] = shear_jz_[k] = 0;
+        if (!have_table) to_slot(k, shear_x_[k], shear_y_[k], shear_z_[k]);  // the slot holds the latest
       }
+      // Where this pass's contacts find their state: the previous table, where they
+      // were touching then, else their slot (they start touching now, or there is no
+      // table). Both tables are in slot order and differ by the started and the
+      // separated contacts (about 1 % of them a step in the hopper), so the sources
+      // are runs of consecutive entries between those events.
+      const int32_t* old_slot = old.slot.data() + sa;
+      const std::size_t old_count = have_table ? table_count_[task] : 0;
+      std::copy(t.slot, t.slot + count, fresh.slot.data() + sa);
+      int32_t* source = w.source.data();
+      uint8_t* plain = w.plain.data();
+      if (have_table) {
+        contact_sources(old_slot, old_count, w.separated.data(), separated, w.started.data(), started, count,
+                        source, plain, [&](std::size_t o) {
+                          to_slot(static_cast<std::size_t>(old_slot[o]), old.shear[0][sa + o], old.shear[1][sa + o],
+                                  old.shear[2][sa + o]);
+                        });
+      } else {
+        std::fill(source, source + count, -1);
+        std::fill(plain, plain + count / simd::width + 1, uint8_t{0});
+      }
+      begin_of[task] = sa, count_of[task] = count;
+
+      PairStateView sv{};
+      sv.shear_x = fresh.shear[0].data() + sa, sv.shear_y = fresh.shear[1].data() + sa,
+      sv.shear_z = fresh.shear[2].data() + sa;
+      sv.source = source, sv.plain = plain;
+      sv.slot_shear_x = shear_x_.data(), sv.slot_shear_y = shear_y_.data(), sv.slot_shear_z = shear_z_.data();
+      // Without a table no contact reads it: the slots stand in for its pointers.
+      sv.previous_shear_x = have_table ? old.shear[0].data() + sa : shear_x_.data();
+      sv.previous_shear_y = have_table ? old.shear[1].data() + sa : shear_y_.data();
+      sv.previous_shear_z = have_table ? old.shear[2].data() + sa : shear_z_.data();
+      for (int q = 0; q < constant_count; ++q) {
+        sv.constants[q] = fresh.constants[q].data() + sa;
+        sv.slot_constants[q] = constants_[q].data();
+        sv.previous_constants[q] = have_table ? old.constants[q].data() + sa : constants_[q].data();
+      }
+      sv.friction = material_count_ > 1 ? friction_.data() : nullptr;
+      sv.uniform_friction = materials_.empty() ? 0.0 : materials_.front().friction;
+      // Null unless two-sided: then the kernel evaluates every pair once (pair_kernel.hpp).
+      sv.shear_jx = two_sided_ ? shear_jx_.data() : nullptr;
+      sv.shear_jy = two_sided_ ? shear_jy_.data() : nullptr;
+      sv.shear_jz = two_sided_ ? shear_jz_.data() : nullptr;
       // Sums onto this task's particles, in contact (slot) order: i's own row comes
       // after the rows where it is j. A j beyond the task is left for add_remote_as_j.
       double* sum = w.sums.data();
@@ -277,11 +374,17 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
                                                           update_history, s.max_overlap_fraction);
         if (deep >= 0) too_deep[task] = t.slot[deep];
       };
-      // Recording each contact's force for output costs three stores per contact.
-      if (record_forces)
+      // Recording each contact's force for output costs three stores per contact; such
+      // a pass (a run's first and last) also leaves every history in its slot.
+      if (record_forces) {
         evaluate(std::true_type{});
-      else
+        for (std::size_t c = 0; c < count; ++c) {
+          const auto k = static_cast<std::size_t>(t.slot[c]);
+          shear_x_[k] = sv.shear_x[c], shear_y_[k] = sv.shear_y[c], shear_z_[k] = sv.shear_z[c];
+        }
+      } else {
         evaluate(std::false_type{});
+      }
       for (std::size_t n = pa; n < pb; ++n) {
         const double* sn = sum + 8 * (n - pa);
         p.fx[n] = sn[0], p.fy[n] = sn[1], p.fz[n] = sn[2], p.tx[n] = sn[3], p.ty[n] = sn[4], p.tz[n] = sn[5];
@@ -289,12 +392,25 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
       if (task_done) task_done(task);
     });
   });
+  current_ = 1 - current_;
+  table_begin_ = std::move(begin_of), table_count_ = std::move(count_of);
   too_deep_ = -1;
   for (int64_t k : too_deep)
     if (k >= 0) {
       too_deep_ = k;
       break;
     }
+}
+
+void PairContacts::sync_histories(Scheduler& sched) {
+  const ContactTable& t = table_[current_];
+  sched.for_chunks(table_begin_.size(), 1, [&](std::size_t task, std::size_t) {
+    const std::size_t a = table_begin_[task];
+    for (std::size_t c = a; c < a + table_count_[task]; ++c) {
+      const auto k = static_cast<std::size_t>(t.slot[c]);
+      shear_x_[k] = t.shear[0][c], shear_y_[k] = t.shear[1][c], shear_z_[k] = t.shear[2][c];
+    }
+  });
 }
 
 void PairContacts::save(BinaryWriter& w) const {
@@ -332,6 +448,7 @@ void PairContacts::load(BinaryReader& r, std::size_t slots, const ForceSettings&
     throw SimulationError(r.source() + ": corrupt checkpoint (the pair state does not fit the neighbour list and "
                                        "this run's contact settings)");
   two_sided_ = s.two_sided_periodic_pairs;
+  table_begin_.clear(), table_count_.clear();  // the next pass reads the slots
 }
 
 }  // namespace dilatant

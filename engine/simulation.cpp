@@ -107,7 +107,8 @@ void Simulation::setup() {
 
 void Simulation::rebuild(bool reorder) {
   // Pair state is carried by merging each particle's old and new rows when no
-  // particle changes its index, and by particle id across a reorder.
+  // particle changes its index, and by particle id across a reorder, from the slots.
+  pairs_.sync_histories(scheduler_);
   const bool same_indices = !reorder && neighbors_.builds() > 0 && neighbors_.particle_count() == store_.size() &&
                             pairs_.size() == neighbors_.pair_count();
   const CarriedHistories carried =

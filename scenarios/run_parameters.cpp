@@ -122,7 +122,8 @@ RunParameters derive_run_parameters(const Config& c) {
     throw ConfigError(c.describe("particles.diameter_min_ratio") + "with particles.mean_diameter = " +
                       fmt4(p.mean_diameter) + " m and the material, the contact duration of the smallest particles (" +
                       fmt4(p.diameter_min) + " m) is not a positive number: use a less extreme size range or material");
-  // A particle costs about 1.2 KB in the engine (store, lists, histories); 2 KB
+  // A particle costs about 1.6 KB in the engine (store, lists, histories, the two
+  // contact tables); 2 KB
   // with the insertion and output copies. A count the machine cannot hold is
   // refused here rather than failing to allocate half way through the set-up.
   const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));

@@ -84,6 +84,11 @@ class PairContacts {
                const ForceSettings& s, bool update_history, bool record_forces, Scheduler& sched,
                const std::function<void(std::size_t task)>& task_done = {});
 
+  /// Stores the touching contacts' histories by slot (shear(k), touching_histories,
+  /// save read them there): a pass with record_forces does it itself; within a run the
+  /// slots fall behind (the contacts keep theirs compacted), so a rebuild calls it first.
+  void sync_histories(Scheduler& sched);
+
   /// Checkpointing: the per-slot state the next step reads, exactly. Left out: the
   /// forces kept for output (force(k): every frame follows a recording pass) and the
   /// j-side sums (each is rewritten by its pair's task before its block reads it, and
@@ -114,6 +119,7 @@ class PairContacts {
 
   std::size_t size() const { return flag_.size(); }
   bool touching(std::size_t k) const { return flag_[k] != 0; }
+  // shear(k) and shear_j(k): as of the last pass with record_forces or sync_histories.
   /// Force on i of a touching slot (N), as of the last compute with record_forces
   /// (zero after a checkpoint is loaded, until the next such compute).
   Vec3d force(std::size_t k) const { return {force_x_[k], force_y_[k], force_z_[k]}; }
@@ -164,6 +170,25 @@ class PairContacts {
   };
   UninitializedVector<JSide> j_side_;
   int64_t too_deep_ = -1;
+
+  // The touching contacts' state, compacted: task t's contacts in slot order at
+  // [table_begin_[t], + table_count_[t]) of table_[current_] (table_begin_[t] is the
+  // task's first slot, so any count fits), read and written by the kernel with plain
+  // vector loads and stores: gathering and scattering them by slot cost a quarter to a
+  // third of a step (hopper, planar-wall box; bench/results/2026-12-22-contact-table-*.md).
+  // Each pass merges the previous pass's table into the other copy: the touching set
+  // changes by a few contacts per step. The per-slot arrays above hold the histories of
+  // the slots not touching, and everyone's after sync_histories. No table (empty
+  // table_begin_) after a rebuild or a load: the next pass reads every contact's state
+  // from the slots.
+  struct ContactTable {
+    UninitializedVector<int32_t> slot;
+    UninitializedVector<double> shear[3];
+    UninitializedVector<double> constants[max_pair_constants];
+  };
+  ContactTable table_[2];
+  int current_ = 0;
+  std::vector<std::size_t> table_begin_, table_count_;
 };
 
 }  // namespace dilatant

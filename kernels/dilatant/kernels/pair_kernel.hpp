@@ -48,15 +48,28 @@ struct PairParticleView {
   static constexpr std::size_t position_stride = 4, motion_stride = 8;
 };
 
-/// Per-slot state of the pair list: law constants and tangential history.
+/// The contacts' state: law constants and tangential history, compacted by contact
+/// (PairContacts' table: contact c of the TouchingList at c), so that it is read and
+/// written with plain vector loads and stores rather than gathered and scattered by slot.
+/// Contact c's state is read from the previous pass's table at source[c], or, for
+/// source[c] = -1 (a contact that starts now, or the first pass after a rebuild),
+/// from its slot; it is written to this pass's table at c.
 struct PairStateView {
-  const double* constants[max_pair_constants];
+  double* constants[max_pair_constants];  // this pass's table, per contact
+  double *shear_x, *shear_y, *shear_z;
+  const int32_t* source;                  // per contact
+  // plain[b]: contacts [b w, b w + w) (w = simd::width) come from one run of the
+  // previous table, source[b w] onwards: read with one load each.
+  const uint8_t* plain;
+  const double* previous_constants[max_pair_constants];  // the previous pass's table
+  const double *previous_shear_x, *previous_shear_y, *previous_shear_z;
+  const double* slot_constants[max_pair_constants];      // per slot
+  const double *slot_shear_x, *slot_shear_y, *slot_shear_z;
   const double* friction;   // per slot; null when every pair has uniform_friction
   double uniform_friction;
-  double *shear_x, *shear_y, *shear_z;
-  // The j side's own history (see the top of this file): for a pair that crosses a
-  // periodic boundary, what LIGGGHTS keeps in j's list; for any other pair -shear.
-  // Null: every pair is evaluated once, and j receives -F_i.
+  // The j side's own history (see the top of this file), per slot: for a pair that
+  // crosses a periodic boundary, what LIGGGHTS keeps in j's list; for any other pair
+  // -shear. Null: every pair is evaluated once, and j receives -F_i.
   double *shear_jx, *shear_jy, *shear_jz;
 };
 
@@ -113,18 +126,17 @@ namespace detail {
 // 15-20 %, 32 at least as much as the others; the 7400 beds, in cache, are unchanged.
 inline constexpr std::size_t prefetch_distance = 32;
 
-// The per-slot state (law constants, history) of contacts slot[0..n), which are
-// ascending: the lines of the first and the last slot only, a hint for where the
-// stream goes (the gathers by slot start no hardware prefetch); asking for every line
-// between was not measured.
-template <class Law>
-DILATANT_KERNEL void prefetch_slot_state(const PairStateView& st, const int32_t* slot, std::size_t n) {
-  for (const int32_t k : {slot[0], slot[n - 1]}) {
-    for (int q = 0; q < Law::constant_count; ++q) __builtin_prefetch(st.constants[q] + k);
-    __builtin_prefetch(st.shear_x + k, 1);
-    __builtin_prefetch(st.shear_y + k, 1);
-    __builtin_prefetch(st.shear_z + k, 1);
-  }
+// One state field of contacts [c, c + lanes): with one load from the previous table
+// when the batch is plain, else lane by lane from the previous table or the slot.
+template <class T>
+DILATANT_KERNEL T contact_state(const double* previous, const double* by_slot, const int32_t* source,
+                                const int32_t* slot, bool plain) {
+  using L = simd::Lanes<T>;
+  if (plain) return L::load(previous + source[0]);
+  constexpr std::size_t lanes = sizeof(T) / sizeof(double);
+  alignas(64) double v[lanes];
+  for (std::size_t l = 0; l < lanes; ++l) v[l] = source[l] >= 0 ? previous[source[l]] : by_slot[slot[l]];
+  return L::load(v);
 }
 
 // Byte l of the result is bit l of b: eight 0/1 flags from a mask, without branches.
@@ -219,11 +231,13 @@ inline std::size_t find_touching(const PairParticleView& p, const MinimumImage& 
   return n;
 }
 
-/// One batch of contacts' results: forces and the updated tangential history.
+/// One batch of contacts' results: forces, the updated tangential history and the
+/// law constants (stored into this pass's table).
 template <class T>
 struct ContactBatch {
   ContactForces<T> forces;
   Vec3<T> shear;
+  T constants[max_pair_constants];
   unsigned too_deep;  // lanes overlapping by more than the allowed fraction of the smaller radius
 };
 
@@ -254,28 +268,35 @@ DILATANT_KERNEL ContactBatch<T> evaluate_contacts(const ContactSettings& s, cons
   kin.wj = {vw_j[3], w_j[0], w_j[1]};
   kin.cri = g.ri - half * kin.deltan;
   kin.crj = g.rj - half * kin.deltan;
-  T cst[max_pair_constants];
-  for (int q = 0; q < Law::constant_count; ++q) cst[q] = L::gather(st.constants[q], slot);
-  const T mu = st.friction ? L::gather(st.friction, slot) : T(st.uniform_friction);
+  const int32_t* source = st.source + c;
+  bool plain;
+  if constexpr (std::is_same_v<T, double>)
+    plain = *source >= 0;
+  else
+    plain = st.plain[c / simd::width] != 0;
   ContactBatch<T> out;
-  out.shear = {L::gather(st.shear_x, slot), L::gather(st.shear_y, slot), L::gather(st.shear_z, slot)};
-  out.forces = contact_response<Law, T>(s, cst, mu, kin, out.shear, dt, update_history);
+  for (int q = 0; q < Law::constant_count; ++q)
+    out.constants[q] = detail::contact_state<T>(st.previous_constants[q], st.slot_constants[q], source, slot, plain);
+  const T mu = st.friction ? L::gather(st.friction, slot) : T(st.uniform_friction);
+  out.shear = {detail::contact_state<T>(st.previous_shear_x, st.slot_shear_x, source, slot, plain),
+               detail::contact_state<T>(st.previous_shear_y, st.slot_shear_y, source, slot, plain),
+               detail::contact_state<T>(st.previous_shear_z, st.slot_shear_z, source, slot, plain)};
+  out.forces = contact_response<Law, T>(s, out.constants, mu, kin, out.shear, dt, update_history);
   const T smaller = simd::select(g.ri < g.rj, g.ri, g.rj);
   out.too_deep = L::bits(kin.deltan > T(max_overlap) * smaller);
   return out;
 }
 
-/// Stores a batch's histories, and its forces at entry q of the block.
-template <class T>
-DILATANT_KERNEL void commit_contacts(const PairStateView& st, const TouchingList& t, std::size_t c,
-                                     const ContactBatch<T>& b, ContactForceBlock& block, std::size_t q,
-                                     bool update_history) {
+/// Stores a batch's state into this pass's table (its history as it was when
+/// update_history is not set), and its forces at entry q of the block.
+template <class Law, class T>
+DILATANT_KERNEL void commit_contacts(const PairStateView& st, std::size_t c, const ContactBatch<T>& b,
+                                     ContactForceBlock& block, std::size_t q) {
   using L = simd::Lanes<T>;
-  if (update_history) {
-    L::scatter(st.shear_x, t.slot + c, b.shear.x);
-    L::scatter(st.shear_y, t.slot + c, b.shear.y);
-    L::scatter(st.shear_z, t.slot + c, b.shear.z);
-  }
+  L::store(st.shear_x + c, b.shear.x);
+  L::store(st.shear_y + c, b.shear.y);
+  L::store(st.shear_z + c, b.shear.z);
+  for (int n = 0; n < Law::constant_count; ++n) L::store(st.constants[n] + c, b.constants[n]);
   const ContactForces<T>& f = b.forces;
   const T* parts[] = {&f.force.x, &f.force.y, &f.force.z, &f.torque_i.x, &f.torque_i.y, &f.torque_i.z,
                       &f.torque_j.x, &f.torque_j.y, &f.torque_j.z};
@@ -312,7 +333,7 @@ inline void mirror_periodic_contacts(const ContactSettings& s, const PairParticl
                             simd::nearest((xi.z - xj.z) * box.inverse[2])};
     if (s_ij.x == 0 && s_ij.y == 0 && s_ij.z == 0) {
       if (update_history) {
-        st.shear_jx[k] = -st.shear_x[k], st.shear_jy[k] = -st.shear_y[k], st.shear_jz[k] = -st.shear_z[k];
+        st.shear_jx[k] = -st.shear_x[c], st.shear_jy[k] = -st.shear_y[c], st.shear_jz[k] = -st.shear_z[c];
       }
       continue;
     }
@@ -338,7 +359,7 @@ inline void mirror_periodic_contacts(const ContactSettings& s, const PairParticl
     kin.cri = rj - 0.5 * kin.deltan;
     kin.crj = ri - 0.5 * kin.deltan;
     double cst[max_pair_constants];
-    for (int n = 0; n < Law::constant_count; ++n) cst[n] = st.constants[n][k];
+    for (int n = 0; n < Law::constant_count; ++n) cst[n] = st.constants[n][c];
     const double mu = st.friction ? st.friction[k] : st.uniform_friction;
     Vec3<double> shear{st.shear_jx[k], st.shear_jy[k], st.shear_jz[k]};
     const ContactForces<double> f = contact_response<Law, double>(s, cst, mu, kin, shear, dt, update_history);
@@ -373,24 +394,23 @@ inline int64_t touching_pair_forces(const ContactSettings& s, const PairParticle
       for (; c + 2 * w <= end; c += 2 * w) {
         if (c + detail::prefetch_distance + 2 * w <= count) {
           simd::prefetch_rows<PairParticleView::motion_stride>(p.motion_rows, t.j + c + detail::prefetch_distance, 2 * w);
-          detail::prefetch_slot_state<Law>(st, t.slot + c + detail::prefetch_distance, 2 * w);
         }
         const ContactBatch<B> a = evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history, max_overlap);
         const ContactBatch<B> b = evaluate_contacts<Law, B>(s, p, st, t, c + w, dt, update_history, max_overlap);
-        commit_contacts(st, t, c, a, block, c - first, update_history);
-        commit_contacts(st, t, c + w, b, block, c + w - first, update_history);
+        commit_contacts<Law>(st, c, a, block, c - first);
+        commit_contacts<Law>(st, c + w, b, block, c + w - first);
         note(c, a.too_deep);
         note(c + w, b.too_deep);
       }
       for (; c + w <= end; c += w) {
         const ContactBatch<B> a = evaluate_contacts<Law, B>(s, p, st, t, c, dt, update_history, max_overlap);
-        commit_contacts(st, t, c, a, block, c - first, update_history);
+        commit_contacts<Law>(st, c, a, block, c - first);
         note(c, a.too_deep);
       }
     }
     for (; c < end; ++c) {
       const ContactBatch<double> a = evaluate_contacts<Law, double>(s, p, st, t, c, dt, update_history, max_overlap);
-      commit_contacts(st, t, c, a, block, c - first, update_history);
+      commit_contacts<Law>(st, c, a, block, c - first);
       note(c, a.too_deep);
     }
     if (st.shear_jx) mirror_periodic_contacts<Law>(s, p, st, box, t, first, end, block, dt, update_history);
