@@ -174,10 +174,10 @@ class PairContacts {
   // The touching contacts' state, compacted: task t's contacts in slot order at
   // [table_begin_[t], + table_count_[t]) of table_[current_] (table_begin_[t] is the
   // task's first slot, so any count fits), read and written by the kernel with plain
-  // vector loads and stores: gathering and scattering them by slot cost a quarter to a
-  // third of a step (hopper, planar-wall box; bench/results/2026-12-22-contact-table-*.md).
-  // Each pass merges the previous pass's table into the other copy: the touching set
-  // changes by a few contacts per step. The per-slot arrays above hold the histories of
+  // vector loads and stores instead of gathers and scatters by slot (the planar-wall
+  // box 1.1x; bench/results/2026-12-22-contact-table-amd-epyc-zen5.md). Each pass reads
+  // the previous pass's table and writes the other copy: the touching set changes by
+  // about 1 % of the contacts per step. The per-slot arrays above hold the histories of
   // the slots not touching, and everyone's after sync_histories. No table (empty
   // table_begin_) after a rebuild or a load: the next pass reads every contact's state
   // from the slots.
