@@ -21,6 +21,16 @@
 namespace dilatant::analysis::test {
 namespace {
 
+// 4x4x4 probes 6 mm apart in the 24 mm box: kernel supports (diameter 4.8 mm) do not
+// overlap, so the 64 values are independent samples.
+std::vector<Eigen::Vector3d> independent_probes() {
+  std::vector<Eigen::Vector3d> probes;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) probes.emplace_back((i + 0.3) * 6e-3, (j + 0.6) * 6e-3, (k + 0.1) * 6e-3);
+  return probes;
+}
+
 TEST(VolumeFraction, UniformRandomPackGivesItsVolumeFraction) {
   const double c = 2.4e-3, radius = 0.4e-3, length = 24e-3;
   const std::size_t n = 15000;
@@ -35,12 +45,7 @@ TEST(VolumeFraction, UniformRandomPackGivesItsVolumeFraction) {
   const CgFrame cg = make_cg_frame(through_file(dir.file("pack.h5"), frame, domain), domain);
   const CoarseGrainer grainer(cg, c);
 
-  // 4x4x4 probes 6 mm apart: kernel supports (diameter 4.8 mm) do not overlap, so the
-  // 64 values are independent samples.
-  std::vector<Eigen::Vector3d> probes;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 4; ++k) probes.emplace_back((i + 0.3) * 6e-3, (j + 0.6) * 6e-3, (k + 0.1) * 6e-3);
+  const std::vector<Eigen::Vector3d> probes = independent_probes();
   double mean = 0.0;
   for (const PointFields& f : grainer.at(probes)) mean += f.phi / static_cast<double>(probes.size());
 
@@ -81,10 +86,7 @@ TEST(VolumeFraction, LocalDiametersOfABinaryMixture) {
   ScratchDir dir;
   const CgFrame cg = make_cg_frame(through_file(dir.file("mixture.h5"), frame, domain), domain);
   const CoarseGrainer grainer(cg, c);
-  std::vector<Eigen::Vector3d> probes;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 4; ++k) probes.emplace_back((i + 0.3) * 6e-3, (j + 0.6) * 6e-3, (k + 0.1) * 6e-3);
+  const std::vector<Eigen::Vector3d> probes = independent_probes();
   double number = 0.0, volume = 0.0;
   for (const PointFields& f : grainer.at(probes)) {
     const DerivedFields d = derive(f, 2500.0);
