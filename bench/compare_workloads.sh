@@ -16,7 +16,9 @@
 #   options: --build-dir DIR (default build), --repeat R (rounds, default 3),
 #            --box-steps N (default 5000), --hopper-steps N (default 1000),
 #            --only box|hopper, --geometries (also BM_Scenario for every workload and
-#            the wall-free beds BM_FullStep/7400 and /51800, once), --save, --out FILE
+#            the wall-free beds BM_FullStep/7400 and /51800, once), --save, --out FILE,
+#            --liggghts-ranks 2 (also LIGGGHTS on 2 MPI processes, mpirun, split along x:
+#            the fair partner of dilatant's 2 threads)
 #   environment: LIGGGHTS (default liggghts), PYTHON (default python3), MACHINE (label for --save)
 #
 # Preparing the states (once, cached in <build>/bench-cache): the box bed is settled by
@@ -34,6 +36,7 @@ ONLY=
 GEOMETRIES=no
 SAVE=no
 OUT=
+LIG_RANKS=1
 while [ $# -gt 0 ]; do
     case $1 in
         --build-dir) BUILD=$2; shift 2 ;;
@@ -44,12 +47,14 @@ while [ $# -gt 0 ]; do
         --geometries) GEOMETRIES=yes; shift ;;
         --save) SAVE=yes; shift ;;
         --out) OUT=$2; SAVE=yes; shift 2 ;;
+        --liggghts-ranks) LIG_RANKS=$2; shift 2 ;;
         -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
         *) echo "compare_workloads.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     esac
 done
 case $BUILD in /*) ;; *) BUILD=$ROOT/$BUILD ;; esac
 case $ONLY in ""|box|hopper) ;; *) echo "compare_workloads.sh: --only box or hopper" >&2; exit 2 ;; esac
+case $LIG_RANKS in 1|2) ;; *) echo "compare_workloads.sh: --liggghts-ranks 1 or 2 (got '$LIG_RANKS')" >&2; exit 2 ;; esac
 LIGGGHTS=${LIGGGHTS:-liggghts}
 PYTHON=${PYTHON:-python3}
 log() { echo "compare_workloads: $*" >&2; }
@@ -103,20 +108,25 @@ now() { date +%s.%N; }
 rate_of() { awk -v n="$1" -v s="$2" -v a="$3" -v b="$4" 'BEGIN { printf "%.6g\n", n * s / (b - a) }'; }
 atoms_of() { awk '/ atoms$/ { print $1; exit }' "$1"; }
 
-run_liggghts() {  # $1 workload, $2 round; appends "whole loop" rates
-    local w=$1 r=$2 steps input extra
+run_liggghts() {  # $1 workload, $2 round, $3 MPI processes; appends "whole loop" rates
+    local w=$1 r=$2 np=${3:-1} steps input extra
     if [ "$w" = box ]; then steps=$BOX_STEPS input=$HERE/liggghts/box_planar_walls.in extra=
     else steps=$HOPPER_STEPS input=$HERE/liggghts/hopper.in extra="-var stl $WORK/hopper.stl"; fi
+    local tag=lig launch=()
+    if [ "$np" -gt 1 ]; then
+        tag=lig$np launch=(mpirun --allow-run-as-root --oversubscribe -np "$np")
+    fi
     local t0 t1
     t0=$(now)
     # shellcheck disable=SC2086
-    (cd "$WORK" && "$LIGGGHTS" -in "$input" -var data "$WORK/$w.data" -var steps "$steps" $extra -log none \
-        > "$WORK/lig.$w.$r.out" 2>&1) || { log "LIGGGHTS $w failed:"; tail -20 "$WORK/lig.$w.$r.out" >&2; return 1; }
+    (cd "$WORK" && "${launch[@]}" "$LIGGGHTS" -in "$input" -var data "$WORK/$w.data" -var steps "$steps" -var px "$np" \
+        $extra -log none > "$WORK/$tag.$w.$r.out" 2>&1) ||
+        { log "LIGGGHTS $w ($np processes) failed:"; tail -20 "$WORK/$tag.$w.$r.out" >&2; return 1; }
     t1=$(now)
     local loop
-    loop=$(awk '/^Loop time of/ { printf "%.6g", $9 * $12 / $4 }' "$WORK/lig.$w.$r.out")
-    echo "$(rate_of "$(atoms_of "$WORK/$w.data")" "$steps" "$t0" "$t1") $loop" >> "$WORK/lig.$w.rates"
-    log "round $r: $w: LIGGGHTS 1 proc: whole process $(tail -1 "$WORK/lig.$w.rates" | cut -d' ' -f1), loop $loop particle-steps/s"
+    loop=$(awk '/^Loop time of/ { printf "%.6g", $9 * $12 / $4 }' "$WORK/$tag.$w.$r.out")
+    echo "$(rate_of "$(atoms_of "$WORK/$w.data")" "$steps" "$t0" "$t1") $loop" >> "$WORK/$tag.$w.rates"
+    log "round $r: $w: LIGGGHTS $np proc: whole process $(tail -1 "$WORK/$tag.$w.rates" | cut -d' ' -f1), loop $loop particle-steps/s"
 }
 
 run_dilatant() {  # $1 workload, $2 threads, $3 round
@@ -148,7 +158,8 @@ bench_name() { [ "$1" = box ] && echo box_planar || echo hopper; }
 
 for r in $(seq "$REPEAT"); do
     for w in $WORKLOADS; do
-        [ "$HAVE_LIG" = yes ] && run_liggghts "$w" "$r"
+        [ "$HAVE_LIG" = yes ] && run_liggghts "$w" "$r" 1
+        [ "$HAVE_LIG" = yes ] && [ "$LIG_RANKS" -gt 1 ] && run_liggghts "$w" "$r" "$LIG_RANKS"
         run_dilatant "$w" 1 "$r"
         run_dilatant "$w" 2 "$r"
         log "round $r: $w: dilatant_bench BM_Scenario/$(bench_name "$w"), threads 1 and 2"
@@ -216,6 +227,11 @@ for stat, f in (("median", statistics.median), ("fastest run", max)):
             d[t] = (f(dw) if dw else None, f(be) if be else None)
             print(f"| {title[w]} | {n} | dilatant | {t} | {M(d[t][0])} | {R(d[t][0], lw_s)} | {M(d[t][1])} (BM_Scenario) | {R(d[t][1], ll_s)} |")
         print(f"| {title[w]} | | dilatant 2 threads / 1 thread | | | {R(d[2][0], d[1][0])} | | {R(d[2][1], d[1][1])} |")
+        mw, ml = rates(f"{work}/lig2.{w}.rates", 0), rates(f"{work}/lig2.{w}.rates", 1)
+        if mw:
+            mw_s, ml_s = f(mw), f(ml)
+            print(f"| {title[w]} | {n} | LIGGGHTS 3.8, 2 MPI processes | 2 | {M(mw_s)} | {R(mw_s, lw_s)} | {M(ml_s)} (loop time) | {R(ml_s, ll_s)} |")
+            print(f"| {title[w]} | | dilatant 2 threads / LIGGGHTS 2 processes | | | {R(d[2][0], mw_s)} | | {R(d[2][1], ml_s)} |")
     print()
 print("Engine-only details (dilatant_bench, 1 thread, last round): ", end="")
 parts = []
@@ -244,7 +260,7 @@ SIMD_ARCH=$(sed -n 's/^SIMD_ARCH=//p' "$WORK/body.md" 2>/dev/null || true)
 import glob, json
 for p in glob.glob('$WORK/bench.*.json'):
     print(json.load(open(p))['context'].get('simd_arch', '?')); break" 2>/dev/null || echo '?'))"
-    echo "- LIGGGHTS: $LIG_VERSION, 1 process; $REPEAT rounds, in each: LIGGGHTS, dilatant 1 thread, dilatant 2 threads (executables), then dilatant_bench"
+    echo "- LIGGGHTS: $LIG_VERSION, 1 process$([ "$LIG_RANKS" -gt 1 ] && echo " and $LIG_RANKS MPI processes (mpirun, processors $LIG_RANKS 1 1)"); $REPEAT rounds, in each: LIGGGHTS, dilatant 1 thread, dilatant 2 threads (executables), then dilatant_bench"
     case " $WORKLOADS " in *" box "*)
         echo "- planar-wall box: $BOX_STEPS steps per run, state ${BOX_ORIGIN:-?}-settled (7400 spheres, bottom plane fixed, top plane on the bed sliding at 1 m/s in x, gravity 9.81)" ;; esac
     case " $WORKLOADS " in *" hopper "*)
