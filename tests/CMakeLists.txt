@@ -26,7 +26,8 @@ add_executable(engine_tests
   engine/wall_list_test.cpp
   engine/kinematic_control_test.cpp
   engine/checkpoint_validation_test.cpp
-  engine/id_index_test.cpp)
+  engine/id_index_test.cpp
+  engine/contact_sources_test.cpp)
 target_link_libraries(engine_tests PRIVATE dilatant_engine GTest::gtest_main dilatant_warnings)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT ${discovery_timeout})
 
