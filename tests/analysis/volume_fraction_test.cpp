@@ -31,16 +31,24 @@ std::vector<Eigen::Vector3d> independent_probes() {
   return probes;
 }
 
+// n spheres at uniform random positions in a cube of side `length`, sphere i of radius
+// radius_of(i).
+template <class Radius>
+io::Frame random_pack(std::size_t n, double length, std::uint64_t seed, const Radius& radius_of) {
+  const CounterStreams rng(seed);
+  io::Frame frame;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    add_particle(frame, {length * rng.uniform(i, 0), length * rng.uniform(i, 1), length * rng.uniform(i, 2)},
+                 {0, 0, 0}, radius_of(i), 2500.0);
+  }
+  return frame;
+}
+
 TEST(VolumeFraction, UniformRandomPackGivesItsVolumeFraction) {
   const double c = 2.4e-3, radius = 0.4e-3, length = 24e-3;
   const std::size_t n = 15000;
   const io::Domain domain = box_domain(length, length, length, {1, 1, 1});
-  const CounterStreams rng(2024);
-  io::Frame frame;
-  for (std::uint64_t i = 0; i < n; ++i) {
-    add_particle(frame, {length * rng.uniform(i, 0), length * rng.uniform(i, 1), length * rng.uniform(i, 2)},
-                 {0, 0, 0}, radius, 2500.0);
-  }
+  const io::Frame frame = random_pack(n, length, 2024, [&](std::uint64_t) { return radius; });
   ScratchDir dir;
   const CgFrame cg = make_cg_frame(through_file(dir.file("pack.h5"), frame, domain), domain);
   const CoarseGrainer grainer(cg, c);
@@ -77,12 +85,7 @@ TEST(VolumeFraction, LocalDiametersOfABinaryMixture) {
   const double d_small = 0.6e-3, d_large = 1.0e-3;
   const std::size_t n = 15000;
   const io::Domain domain = box_domain(length, length, length, {1, 1, 1});
-  const CounterStreams rng(7);
-  io::Frame frame;
-  for (std::uint64_t i = 0; i < n; ++i) {
-    add_particle(frame, {length * rng.uniform(i, 0), length * rng.uniform(i, 1), length * rng.uniform(i, 2)},
-                 {0, 0, 0}, 0.5 * (i % 2 ? d_large : d_small), 2500.0);
-  }
+  const io::Frame frame = random_pack(n, length, 7, [&](std::uint64_t i) { return 0.5 * (i % 2 ? d_large : d_small); });
   ScratchDir dir;
   const CgFrame cg = make_cg_frame(through_file(dir.file("mixture.h5"), frame, domain), domain);
   const CoarseGrainer grainer(cg, c);
