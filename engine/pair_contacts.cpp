@@ -338,10 +338,7 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
       // a pass (a run's first and last) also leaves every history in its slot.
       if (record_forces) {
         evaluate(std::true_type{});
-        for (std::size_t c = 0; c < count; ++c) {
-          const auto k = static_cast<std::size_t>(t.slot[c]);
-          shear_x_[k] = sv.shear_x[c], shear_y_[k] = sv.shear_y[c], shear_z_[k] = sv.shear_z[c];
-        }
+        histories_to_slots(fresh, sa, count);
       } else {
         evaluate(std::false_type{});
       }
@@ -362,14 +359,16 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
     }
 }
 
+void PairContacts::histories_to_slots(const ContactTable& t, std::size_t begin, std::size_t count) {
+  for (std::size_t c = begin; c < begin + count; ++c) {
+    const auto k = static_cast<std::size_t>(t.slot[c]);
+    shear_x_[k] = t.shear[0][c], shear_y_[k] = t.shear[1][c], shear_z_[k] = t.shear[2][c];
+  }
+}
+
 void PairContacts::sync_histories(Scheduler& sched) {
-  const ContactTable& t = table_[current_];
   sched.for_chunks(table_begin_.size(), 1, [&](std::size_t task, std::size_t) {
-    const std::size_t a = table_begin_[task];
-    for (std::size_t c = a; c < a + table_count_[task]; ++c) {
-      const auto k = static_cast<std::size_t>(t.slot[c]);
-      shear_x_[k] = t.shear[0][c], shear_y_[k] = t.shear[1][c], shear_z_[k] = t.shear[2][c];
-    }
+    histories_to_slots(table_[current_], table_begin_[task], table_count_[task]);
   });
 }
 

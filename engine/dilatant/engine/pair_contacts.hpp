@@ -188,6 +188,8 @@ class PairContacts {
   };
   ContactTable table_[2];
   int current_ = 0;
+  /// The histories of table t's contacts [begin, begin + count) into their slots.
+  void histories_to_slots(const ContactTable& t, std::size_t begin, std::size_t count);
   std::vector<std::size_t> table_begin_, table_count_;
 };
 
