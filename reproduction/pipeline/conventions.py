@@ -21,7 +21,7 @@ import tomllib
 
 import numpy as np
 
-from . import profile_fits, store
+from . import profile_fits
 
 STUDY = dict(phi_c=0.592, A=0.127, mu_s=0.374)
 
@@ -34,18 +34,8 @@ def volume_weighted_mean(lo, hi):
 def _run_data(results, name):
     """(frames[frame, position, field], d_volume[frame, position] (NaN where not stored),
     the run's nominal d_m, the size distribution's volume-weighted mean, the density)."""
-    t, a = profile_fits.load_run(results, name)
-    header, rows = store.read_frame_profiles(os.path.join(results, name, "frame_profiles.csv.gz"))
-    col = {h: k for k, h in enumerate(header)}
-    dv = np.full(a.shape[:2], np.nan)
-    if "d_volume" in col:
-        t_index = {x: k for k, x in enumerate(t)}
-        positions = sorted({int(r[col["position"]]) for r in rows})
-        p_index = {p: k for k, p in enumerate(positions)}
-        for r in rows:
-            k = t_index.get(float(r[0]))
-            if k is not None and r[col["d_volume"]] not in ("", "nan"):
-                dv[k, p_index[int(r[col["position"]])]] = float(r[col["d_volume"]])
+    _, both = profile_fits.load_run(results, name, profile_fits.FIELDS + ("d_volume",))
+    a, dv = both[..., :-1], both[..., -1]
     with open(os.path.join(results, name, "config.toml"), "rb") as f:
         cfg = tomllib.load(f)
     p = cfg["particles"]
@@ -100,9 +90,7 @@ def table_rows(names, results):
                 if rkey != "all" and not (akey == "fields" and dkey == "local"):
                     continue  # the fit ranges with the default averaging and d only
                 ok = np.isfinite(I) & np.isfinite(phi) & sel(np.nan_to_num(I, nan=-1.0))
-                fit = {}
-                for part in (profile_fits.fit_phi(I[ok], phi[ok]), profile_fits.fit_mu(I[ok], mu[ok])):
-                    fit.update(part or {})
+                fit = profile_fits.fit_points(I[ok], phi[ok], mu[ok])
                 out.append(dict(averaging=alabel, diameter=dlabel, fit_range=rlabel, points=int(ok.sum()),
                                 runs=len(runs), **fit))
     return out
@@ -137,9 +125,7 @@ def distribution_rows(pairs, results):
             continue  # a run without recorded frames yet
         pts = [_points(frames, rho, "fields") for frames, _, _, _, rho in data]
         phi, I, mu = (np.concatenate([p[q] for p in pts]) for q in range(3))
-        fit = {}
-        for part in (profile_fits.fit_phi(I, phi), profile_fits.fit_mu(I, mu)):
-            fit.update(part or {})
+        fit = profile_fits.fit_points(I, phi, mu)
         per_run = ", ".join("%s: phi %.4f at I %.3g" % (n, float(np.nanmean(p[0])), float(np.nanmean(p[1])))
                             for n, p in zip(names, pts))
         rows.append(dict(distribution=label, runs=per_run, **fit))

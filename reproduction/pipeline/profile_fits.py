@@ -26,10 +26,11 @@ FIELDS = ("phi", "d", "P", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy", "sigm
           "dvz_dx", "gdot")
 
 
-def load_run(results, name):
+def load_run(results, name, fields=FIELDS):
     """frame_profiles.csv.gz -> (frame times, fields[frame, position, field]): the frames
     after the run's t_steady (a recording that drifted moved its start on, and its
-    earlier frames count as spin-up, simulate.slide_recording)."""
+    earlier frames count as spin-up, simulate.slide_recording). A field the file does
+    not hold (d_volume, written by later builds) is NaN."""
     header, rows = store.read_frame_profiles(os.path.join(results, name, "frame_profiles.csv.gz"))
     col = {h: k for k, h in enumerate(header)}
     t_steady = (store.load_json(os.path.join(results, name, "state.json")) or {}).get("t_steady", -math.inf)
@@ -37,10 +38,11 @@ def load_run(results, name):
     times = sorted({float(r[0]) for r in rows})
     positions = sorted({int(r[col["position"]]) for r in rows})
     t_index, p_index = {t: k for k, t in enumerate(times)}, {p: k for k, p in enumerate(positions)}
-    a = np.full((len(times), len(positions), len(FIELDS)), np.nan)
+    a = np.full((len(times), len(positions), len(fields)), np.nan)
+    where = [col.get(f) for f in fields]
     for r in rows:
         k, p = t_index[float(r[0])], p_index[int(r[col["position"]])]
-        a[k, p] = [float(r[col[f]]) if r[col[f]] not in ("", "nan") else np.nan for f in FIELDS]
+        a[k, p] = [float(r[q]) if q is not None and r[q] not in ("", "nan") else np.nan for q in where]
     return np.array(times), a
 
 
@@ -89,16 +91,20 @@ def fit_mu(I, mu):
     return dict(mu_s=float(best[2][0]), mu_2=float(best[2][1]), I_0=float(best[1]))
 
 
+def fit_points(I, phi, mu):
+    """phi(I) and mu(I) fitted to the same points: one dict (a fit that fails is left out)."""
+    out = {}
+    for part in (fit_phi(I, phi), fit_mu(I, mu)):
+        out.update(part or {})
+    return out
+
+
 def pooled_fit(means, density, layered):
     I, phi, mu = [], [], []
     for m in means:
         p, i, u = derive(m, density, layered)
         phi.append(p), I.append(i), mu.append(u)
-    I, phi, mu = np.concatenate(I), np.concatenate(phi), np.concatenate(mu)
-    out = {}
-    for part in (fit_phi(I, phi), fit_mu(I, mu)):
-        out.update(part or {})
-    return out
+    return fit_points(np.concatenate(I), np.concatenate(phi), np.concatenate(mu))
 
 
 def block_fits(names, results, density, layered, replicates=500, seed=1):
