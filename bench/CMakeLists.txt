@@ -19,6 +19,11 @@ target_link_libraries(dilatant-export-bed PRIVATE dilatant_bench_support CLI11::
 add_executable(dilatant-bench-workload workload_tool.cpp)
 target_link_libraries(dilatant-bench-workload PRIVATE dilatant_bench_support CLI11::CLI11 dilatant_warnings)
 
+# A cache line's round trip between two CPUs (compare_workloads.sh reports it).
+find_package(Threads REQUIRED)
+add_executable(dilatant-core-latency core_latency.cpp)
+target_link_libraries(dilatant-core-latency PRIVATE Threads::Threads dilatant_warnings)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/CMakeLists.txt)
   add_subdirectory(analysis)
 endif()
@@ -33,4 +38,13 @@ if(DILATANT_BUILD_TESTS)
   add_test(NAME bench_smoke COMMAND dilatant_bench --benchmark_filter=^BM_PairKernel/hooke/simd/threads:1
                                     --benchmark_min_time=0.01)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 600)
+  # The latency probe measures a line passed between two CPUs, and refuses one CPU
+  # twice (both threads would spin on it, timing the scheduler instead).
+  add_test(NAME core_latency_refuses_one_cpu COMMAND dilatant-core-latency 0 0)
+  set_tests_properties(core_latency_refuses_one_cpu PROPERTIES WILL_FAIL TRUE)
+  cmake_host_system_information(RESULT DILATANT_LOGICAL_CORES QUERY NUMBER_OF_LOGICAL_CORES)
+  if(DILATANT_LOGICAL_CORES GREATER 1)
+    add_test(NAME core_latency_smoke COMMAND dilatant-core-latency 0 1 1000)
+    set_tests_properties(core_latency_smoke PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "ns one way")
+  endif()
 endif()

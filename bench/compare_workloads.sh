@@ -18,8 +18,17 @@
 #            --only box|hopper, --geometries (also BM_Scenario for every workload and
 #            the wall-free beds BM_FullStep/7400 and /51800, once), --save, --out FILE,
 #            --liggghts-ranks 2 (also LIGGGHTS on 2 MPI processes, mpirun, split along x:
-#            the fair partner of dilatant's 2 threads)
+#            the fair partner of dilatant's 2 threads), --pin-cpu N|none (default 0:
+#            every 1-process and 1-thread run on CPU N, so that both codes get the same
+#            core; each round also times one core after the other, see below)
 #   environment: LIGGGHTS (default liggghts), PYTHON (default python3), MACHINE (label for --save)
+#
+# The cores of a shared VM need not run at one speed (one has been seen at 0.66 of the
+# other for minutes): each round runs BM_Scenario/box_planar on 1 thread, one copy pinned
+# to each CPU, all at once, and the table gives the 2-thread ceiling these rates allow,
+# (sum of the cores' rates) / (the pinned core's rate alone), and the time a cache line takes
+# from one CPU to the other (dilatant-core-latency), which every line one thread
+# writes and the other reads pays.
 #
 # Preparing the states (once, cached in <build>/bench-cache): the box bed is settled by
 # bench/liggghts/settle_box.sh (LIGGGHTS, a few minutes) when LIGGGHTS is installed;
@@ -37,6 +46,7 @@ GEOMETRIES=no
 SAVE=no
 OUT=
 LIG_RANKS=1
+PIN_CPU=0
 while [ $# -gt 0 ]; do
     case $1 in
         --build-dir) BUILD=$2; shift 2 ;;
@@ -48,6 +58,7 @@ while [ $# -gt 0 ]; do
         --save) SAVE=yes; shift ;;
         --out) OUT=$2; SAVE=yes; shift 2 ;;
         --liggghts-ranks) LIG_RANKS=$2; shift 2 ;;
+        --pin-cpu) PIN_CPU=$2; shift 2 ;;
         -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
         *) echo "compare_workloads.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     esac
@@ -56,6 +67,15 @@ case $BUILD in /*) ;; *) BUILD=$ROOT/$BUILD ;; esac
 case $ONLY in ""|box|hopper) ;; *) echo "compare_workloads.sh: --only box or hopper" >&2; exit 2 ;; esac
 case $LIG_RANKS in 1|2) ;; *) echo "compare_workloads.sh: --liggghts-ranks 1 or 2 (got '$LIG_RANKS')" >&2; exit 2 ;; esac
 LIGGGHTS=${LIGGGHTS:-liggghts}
+PIN=()
+if [ "$PIN_CPU" != none ]; then
+    case $PIN_CPU in ''|*[!0-9]*) echo "compare_workloads.sh: --pin-cpu a CPU number or none (got '$PIN_CPU')" >&2; exit 2 ;; esac
+    if [ "$PIN_CPU" -ge "$(nproc)" ]; then
+        echo "compare_workloads.sh: --pin-cpu $PIN_CPU: this machine has CPUs 0 to $(( $(nproc) - 1 ))" >&2; exit 2
+    fi
+    if command -v taskset > /dev/null; then PIN=(taskset -c "$PIN_CPU")
+    else echo "compare_workloads: no taskset (util-linux): 1-thread runs not pinned" >&2; PIN_CPU=none; fi
+fi
 PYTHON=${PYTHON:-python3}
 log() { echo "compare_workloads: $*" >&2; }
 WORKLOADS=${ONLY:-box hopper}
@@ -66,7 +86,7 @@ if [ ! -f "$BUILD/CMakeCache.txt" ]; then
     cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >&2
 fi
 log "building dilatant_bench, dilatant-bench-workload, dilatant-box, dilatant-hopper in $BUILD"
-cmake --build "$BUILD" -j"$(nproc)" --target dilatant_bench dilatant-bench-workload dilatant-box dilatant-hopper >&2
+cmake --build "$BUILD" -j"$(nproc)" --target dilatant_bench dilatant-bench-workload dilatant-box dilatant-hopper dilatant-core-latency >&2
 BENCH=$BUILD/bench/dilatant_bench
 TOOL=$BUILD/bench/dilatant-bench-workload
 SIMD_OPTION=$(sed -n 's/^DILATANT_SIMD:[A-Z]*=//p' "$BUILD/CMakeCache.txt" | head -1)
@@ -112,7 +132,7 @@ run_liggghts() {  # $1 workload, $2 round, $3 MPI processes; appends "whole loop
     local w=$1 r=$2 np=${3:-1} steps input extra
     if [ "$w" = box ]; then steps=$BOX_STEPS input=$HERE/liggghts/box_planar_walls.in extra=
     else steps=$HOPPER_STEPS input=$HERE/liggghts/hopper.in extra="-var stl $WORK/hopper.stl"; fi
-    local tag=lig launch=()
+    local tag=lig launch=("${PIN[@]}")
     if [ "$np" -gt 1 ]; then
         tag=lig$np launch=(mpirun --allow-run-as-root --oversubscribe -np "$np")
     fi
@@ -132,12 +152,13 @@ run_liggghts() {  # $1 workload, $2 round, $3 MPI processes; appends "whole loop
 run_dilatant() {  # $1 workload, $2 threads, $3 round
     local w=$1 t=$2 r=$3 steps
     local out=$WORK/dil.$w.$t
-    local t0 t1
+    local t0 t1 launch=()
+    [ "$t" -eq 1 ] && launch=("${PIN[@]}")
     t0=$(now)
     if [ "$w" = box ]; then
         steps=$BOX_STEPS
         read -r ZLO ZHI < <(awk '/ zlo zhi$/ { print $1, $2 }' "$WORK/box.data")
-        "$BUILD/scenarios/dilatant-box" --out "$out" --overwrite --quiet --threads "$t" --steps "$steps" \
+        "${launch[@]}" "$BUILD/scenarios/dilatant-box" --out "$out" --overwrite --quiet --threads "$t" --steps "$steps" \
             --set box.import_data="$WORK/box.data" --set 'box.periodic=[true,true,false]' \
             --set box.bounded_axis_walls=false \
             --set "box.walls=[{point=[0,0,$ZLO],normal=[0,0,1]},{point=[0,0,$ZHI],normal=[0,0,1],velocity=[1,0,0]}]" \
@@ -145,7 +166,7 @@ run_dilatant() {  # $1 workload, $2 threads, $3 round
             > "$WORK/dil.$w.$t.$r.out" 2>&1 || { log "dilatant-box failed:"; tail -20 "$WORK/dil.$w.$t.$r.out" >&2; return 1; }
     else
         steps=$HOPPER_STEPS
-        "$BUILD/scenarios/dilatant-hopper" --out "$out" --overwrite --quiet --threads "$t" --steps "$steps" \
+        "${launch[@]}" "$BUILD/scenarios/dilatant-hopper" --out "$out" --overwrite --quiet --threads "$t" --steps "$steps" \
             --set hopper.import_data="$WORK/hopper.data" --set run.frame_every=1.0 --set contact.history=keep_until_rebuild \
             > "$WORK/dil.$w.$t.$r.out" 2>&1 || { log "dilatant-hopper failed:"; tail -20 "$WORK/dil.$w.$t.$r.out" >&2; return 1; }
     fi
@@ -163,9 +184,31 @@ for r in $(seq "$REPEAT"); do
         run_dilatant "$w" 1 "$r"
         run_dilatant "$w" 2 "$r"
         log "round $r: $w: dilatant_bench BM_Scenario/$(bench_name "$w"), threads 1 and 2"
-        "$BENCH" --benchmark_filter="^BM_Scenario/$(bench_name "$w")/" --benchmark_format=json \
-            > "$WORK/bench.$w.$r.json" 2> "$WORK/bench.$w.$r.err" || { cat "$WORK/bench.$w.$r.err" >&2; exit 1; }
+        for t in 1 2; do
+            launch=()
+            [ "$t" -eq 1 ] && launch=("${PIN[@]}")
+            "${launch[@]}" "$BENCH" --benchmark_filter="^BM_Scenario/$(bench_name "$w")/threads:$t/" --benchmark_format=json \
+                > "$WORK/bench.$w.$r.$t.json" 2> "$WORK/bench.$w.$r.err" || { cat "$WORK/bench.$w.$r.err" >&2; exit 1; }
+        done
     done
+    if command -v taskset > /dev/null; then
+        # One copy per CPU, all at once: each core's rate while the others are busy too.
+        pids=()
+        for c in $(seq 0 $(( $(nproc) - 1 ))); do
+            taskset -c "$c" "$BENCH" --benchmark_filter='^BM_Scenario/box_planar/threads:1/' --benchmark_format=json \
+                > "$WORK/core.$c.$r.json" 2> "$WORK/core.$c.err" &
+            pids+=($!)
+        done
+        for p in "${pids[@]}"; do wait "$p" || { cat "$WORK"/core.*.err >&2; exit 1; }; done
+        if [ "$(nproc)" -gt 1 ]; then
+            "$BUILD/bench/dilatant-core-latency" 0 1 > "$WORK/latency.$r.txt" || { log "dilatant-core-latency failed"; exit 1; }
+            log "round $r: $(cat "$WORK/latency.$r.txt")"
+        fi
+        log "round $r: each core's own rate (box, 1 thread): $("$PYTHON" -c "
+import glob, json, sys
+print(' '.join('cpu%s %.2f M' % (p.split('.')[-3], json.load(open(p))['benchmarks'][0]['particle_steps_per_second'] / 1e6)
+               for p in sorted(glob.glob('$WORK/core.*.$r.json'))))")"
+    fi
 done
 if [ "$GEOMETRIES" = yes ]; then
     log "dilatant_bench: every workload and the wall-free beds (7400, 51800), threads 1 and 2"
@@ -190,7 +233,7 @@ if [ "$HAVE_LIG" = yes ]; then
     done
 fi
 TABLE=$WORK/table.md
-"$PYTHON" - "$WORK" "$WORKLOADS" "$HAVE_LIG" > "$WORK/body.md" <<'EOF'
+PIN_CPU=$PIN_CPU "$PYTHON" - "$WORK" "$WORKLOADS" "$HAVE_LIG" > "$WORK/body.md" <<'EOF'
 import glob, json, os, statistics, sys
 work, workloads, have_lig = sys.argv[1], sys.argv[2].split(), sys.argv[3] == "yes"
 def rates(path, col=0):
@@ -243,6 +286,28 @@ for w in workloads:
             title[w], b["contacts_per_particle"], b["wall_contacts_per_particle"], b["bytes_per_particle"], b["rebuilds_per_1000_steps"], b.get("label", "")))
 print("; ".join(parts) + ".")
 print()
+cores = {}
+for p in glob.glob(f"{work}/core.*.json"):
+    cores.setdefault(int(p.split(".")[-3]), []).append(json.load(open(p))["benchmarks"][0]["particle_steps_per_second"])
+if cores:
+    pin = os.environ.get("PIN_CPU", "none")
+    med = {c: statistics.median(v) for c, v in sorted(cores.items())}
+    print("Each core's own rate (BM_Scenario/box_planar, 1 thread, one copy pinned to each CPU, all at once; median of the rounds): " +
+          ", ".join("CPU %d %.2f M" % (c, v / 1e6) for c, v in med.items()) + ".", end="")
+    lat = [float(l.split(",")[1].split()[0]) for p in glob.glob(f"{work}/latency.*.txt") for l in open(p) if "one way" in l]
+    if lat:
+        print(" A cache line takes %.0f ns from CPU 0 to CPU 1 (dilatant-core-latency, median of the rounds)." % statistics.median(lat), end="")
+    alone = None
+    if "box" in workloads and bench("box", 1): alone = statistics.median(b["particle_steps_per_second"] for b in bench("box", 1))
+    if pin.isdigit():
+        print(" The 1-process and 1-thread runs ran on CPU %s." % pin, end="")
+        if alone:
+            print(" The 2-thread ceiling these rates allow: %.2f ((sum of the cores' rates) / BM_Scenario/box_planar/threads:1"
+                  " alone on CPU %s, %.2f M)." % (sum(med.values()) / alone, pin, alone / 1e6), end="")
+        print()
+    else:
+        print(" The 1-process and 1-thread runs were not pinned.")
+    print()
 for w in workloads:
     for r in sorted(glob.glob(f"{work}/lig.{w}.*.out"))[:1]:
         builds = [l.split()[-1] for l in open(r) if l.startswith("Neighbor list builds")]
@@ -261,6 +326,8 @@ import glob, json
 for p in glob.glob('$WORK/bench.*.json'):
     print(json.load(open(p))['context'].get('simd_arch', '?')); break" 2>/dev/null || echo '?'))"
     echo "- LIGGGHTS: $LIG_VERSION, 1 process$([ "$LIG_RANKS" -gt 1 ] && echo " and $LIG_RANKS MPI processes (mpirun, processors $LIG_RANKS 1 1)"); $REPEAT rounds, in each: LIGGGHTS, dilatant 1 thread, dilatant 2 threads (executables), then dilatant_bench"
+    if [ "$PIN_CPU" != none ]; then echo "- LIGGGHTS on 1 process and dilatant on 1 thread (executables and dilatant_bench) pinned to CPU $PIN_CPU (taskset); then, each round, each CPU's own rate"
+    else echo "- nothing pinned: the 1-process and 1-thread runs ran where the kernel put them"; fi
     case " $WORKLOADS " in *" box "*)
         echo "- planar-wall box: $BOX_STEPS steps per run, state ${BOX_ORIGIN:-?}-settled (7400 spheres, bottom plane fixed, top plane on the bed sliding at 1 m/s in x, gravity 9.81)" ;; esac
     case " $WORKLOADS " in *" hopper "*)
@@ -296,7 +363,7 @@ print("The wall-free beds are the tiled sheared bed of BM_FullStep (particle wal
 EOF
         echo
     fi
-    echo "Reproduce: \`bench/compare_workloads.sh --repeat $REPEAT --box-steps $BOX_STEPS --hopper-steps $HOPPER_STEPS$([ "$GEOMETRIES" = yes ] && echo " --geometries")\` (bench/README.md)."
+    echo "Reproduce: \`bench/compare_workloads.sh --repeat $REPEAT --box-steps $BOX_STEPS --hopper-steps $HOPPER_STEPS$([ "$LIG_RANKS" -gt 1 ] && echo " --liggghts-ranks $LIG_RANKS")$([ "$GEOMETRIES" = yes ] && echo " --geometries")$([ "$PIN_CPU" != 0 ] && echo " --pin-cpu $PIN_CPU")\` (bench/README.md)."
 } > "$TABLE"
 cat "$TABLE"
 
