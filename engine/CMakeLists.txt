@@ -6,6 +6,7 @@ add_library(dilatant_engine STATIC
   pair_contacts.cpp
   particle_rows.cpp
   particle_store.cpp
+  task_time_log.cpp
   simulation.cpp
   triangle_mesh.cpp
   block_finisher.cpp

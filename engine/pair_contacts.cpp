@@ -224,9 +224,12 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
   for (int q = 0; q < max_pair_constants; ++q) size_for_slots(fresh.constants[q], q < constant_count ? table_size : 0);
   std::vector<std::size_t> begin_of(tasks), count_of(tasks);
 
+  TaskTimeLog* times = task_times_.get();
+  if (times) times->begin_pass(tasks);
   with_contact_law(s.model, [&](auto law) {
     using Law = decltype(law);
     sched.for_tasks(tasks, [&](std::size_t task) {
+      const TaskTimeLog::Clock::time_point started_at = times ? TaskTimeLog::Clock::now() : TaskTimeLog::Clock::time_point{};
       const std::size_t pa = plan.task_begin(task), pb = plan.task_end(task);
       const std::size_t sa = nl.row_begin(pa), sb = nl.row_begin(pb);
       thread_local TaskScratch w;
@@ -347,6 +350,7 @@ void PairContacts::compute(const NeighborList& nl, const ForceTaskPlan& plan, Pa
         p.fx[n] = sn[0], p.fy[n] = sn[1], p.fz[n] = sn[2], p.tx[n] = sn[3], p.ty[n] = sn[4], p.tz[n] = sn[5];
       }
       if (task_done) task_done(task);
+      if (times) times->record(task, started_at);
     });
   });
   current_ = 1 - current_;

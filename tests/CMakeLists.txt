@@ -27,7 +27,8 @@ add_executable(engine_tests
   engine/kinematic_control_test.cpp
   engine/checkpoint_validation_test.cpp
   engine/id_index_test.cpp
-  engine/contact_sources_test.cpp)
+  engine/contact_sources_test.cpp
+  engine/task_time_log_test.cpp)
 target_link_libraries(engine_tests PRIVATE dilatant_engine GTest::gtest_main dilatant_warnings)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT ${discovery_timeout})
 

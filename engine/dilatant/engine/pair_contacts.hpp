@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "dilatant/common/vec3.hpp"
@@ -18,6 +19,7 @@
 #include "dilatant/engine/neighbor_list.hpp"
 #include "dilatant/engine/particle_rows.hpp"
 #include "dilatant/engine/particle_store.hpp"
+#include "dilatant/engine/task_time_log.hpp"
 #include "dilatant/engine/scheduler.hpp"
 #include "dilatant/kernels/contact_settings.hpp"
 #include "dilatant/kernels/law_constants.hpp"
@@ -170,6 +172,8 @@ class PairContacts {
   };
   UninitializedVector<JSide> j_side_;
   int64_t too_deep_ = -1;
+  // When the force tasks ran, for DILATANT_TASK_TIMES (null without it); copies share it.
+  std::shared_ptr<TaskTimeLog> task_times_ = TaskTimeLog::from_environment();
 
   // The touching contacts' state, compacted: task t's contacts in slot order at
   // [table_begin_[t], + table_count_[t]) of table_[current_] (table_begin_[t] is the
