@@ -218,7 +218,7 @@ def block_fits_tables(block_fits):
 
 
 def write(out, runs, states, timings, doc_dir, quick=False, profile=None, block_fits=None, conventions=None,
-          distributions=None):
+          distributions=None, branches=None):
     an = os.path.join(out, "analysis")
     fits = _load(os.path.join(an, "shear", "fits.json"))
     shear_profiles = _profiles(os.path.join(an, "shear", "profiles.csv"))
@@ -272,6 +272,14 @@ def write(out, runs, states, timings, doc_dir, quick=False, profile=None, block_
             "The same cells, walls and Vw with particles.size_distribution = mass (every diameter carrying "
             "the same mass, as LIGGGHTS weighs its particle distributions; the study does not say which): "
             "the fit of each pair of runs, default conventions.")
+    from pipeline import nonlocal_branch as branch_module  # noqa: E402
+
+    section("The non-local branch of each geometry (stored per-frame profiles)", branch_module.markdown(branches or []),
+            "Where each finished geometry's phi leaves the line phi_c - A I of the finished shear cells (more than "
+            "%g over it, at I below %g) and the highest phi it reaches, with the 95 %% range of block-bootstrap "
+            "replicates that resample the shear cells' and the geometry's frames (pipeline/nonlocal_branch.py). "
+            "The study: phi leaves the line below I ~ 0.1 and approaches ~0.64." % (branch_module.ABOVE,
+                                                                                    branch_module.LOCAL_TOP))
     section("Hooke vs Hertz (shear cell with gravity)",
             comparison_table(an, "hertz", "gravity_hooke", "gravity_hertz", "Hooke", "Hertz"))
     section("Initial velocity of the shear cell with gravity",

@@ -6,7 +6,7 @@ import subprocess
 import sys
 import time
 
-from . import conventions, profile_fits, runs as runlist, store
+from . import conventions, nonlocal_branch, profile_fits, runs as runlist, store
 
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -122,6 +122,22 @@ def constants(fits_path):
     return out
 
 
+def branch_rows(runs, states, results):
+    """The non-local branch of every finished geometry against the finished shear cells'
+    line (pipeline/nonlocal_branch.py); none before two shear cells have finished."""
+    import tomllib
+
+    done = {r["name"] for r in runs if states.get(r["name"], {}).get("phase") == "done"}
+    shear = [r["name"] for r in runs if r["group"] == "shear" and r["name"] in done]
+    geometries = [(r["name"], r["group"] != "hopper") for r in runs
+                  if r["group"] not in ("shear", "mass") and r["name"] in done]
+    if len(shear) < 2 or not geometries:
+        return []
+    with open(os.path.join(results, shear[0], "config.toml"), "rb") as f:
+        density = tomllib.load(f)["material"]["density"]
+    return nonlocal_branch.branches(geometries, shear, results, density)
+
+
 def report(profile, runs, work, results, docdir, log=print):
     """constants.json, the figures and report.md (+ docs/reproduction.md's generated
     block when docdir is the repository's docs/)."""
@@ -151,6 +167,7 @@ def report(profile, runs, work, results, docdir, log=print):
     report_module.write(work, runs, states, timings, docdir, quick=profile == "quick", profile=profile,
                         block_fits=block_fits, conventions=conventions.table_rows(shear, results),
                         distributions=conventions.distribution_rows(
-                            [(r["twin"], r["name"]) for r in runs if r["group"] == "mass"], results))
+                            [(r["twin"], r["name"]) for r in runs if r["group"] == "mass"], results),
+                        branches=branch_rows(runs, states, results))
     log("report: %s/report.md%s" % (work, (", FAILED: " + ", ".join(failed)) if failed else ""))
     return 1 if failed else 0

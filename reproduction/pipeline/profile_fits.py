@@ -114,28 +114,15 @@ def block_fits(names, results, density, layered, replicates=500, seed=1):
     data, info = [], {}
     for n in names:
         t, a = load_run(results, n)
-        dt = float(np.median(np.diff(t))) if len(t) > 1 else float("nan")
-        phi_t, I_t, mu_t = derive_per_frame(a, density, layered)
-        taus = {"phi": steady.autocorr_time(phi_t, dt), "mu": steady.autocorr_time(mu_t, dt),
-                "I": steady.autocorr_time(I_t, dt)}
-        finite = [v for v in taus.values() if math.isfinite(v)]
-        block = steady.block_length(max(finite), dt) if finite else len(t)
-        nb = max(1, len(t) // block)
-        info[n] = dict(frames=len(t), frame_interval=dt, autocorr_time=taus, block_frames=block, blocks=nb,
-                       enough_blocks=nb >= 8)
-        data.append((a, block, nb))
+        b = run_blocks(t, a, density, layered)
+        info[n] = dict(frames=len(t), frame_interval=b["frame_interval"], autocorr_time=b["autocorr_time"],
+                       block_frames=b["block_frames"], blocks=b["blocks"], enough_blocks=b["blocks"] >= 8)
+        data.append((a, b["block_frames"], b["blocks"]))
     point = pooled_fit([np.nanmean(a, axis=0) for a, _, _ in data], density, layered)
     reps = []
     for _ in range(replicates):
-        means = []
-        for a, block, _ in data:
-            # Circular blocks: ceil(n / block) random starts, each block wrapping round
-            # the end, cut to n frames, so every frame is equally likely to be drawn.
-            n = len(a)
-            starts = rng.integers(0, n, size=-(-n // block))
-            frames = ((starts[:, None] + np.arange(block)[None, :]) % n).ravel()[:n]
-            means.append(np.nanmean(a[frames], axis=0))
-        reps.append(pooled_fit(means, density, layered))
+        reps.append(pooled_fit([np.nanmean(resample(rng, a, block), axis=0) for a, block, _ in data], density,
+                               layered))
     # With fewer than two blocks in a run the replicates cannot see its slow fluctuations.
     determinable = all(nb >= 2 for _, _, nb in data)
     fits = {}
@@ -148,6 +135,28 @@ def block_fits(names, results, density, layered, replicates=500, seed=1):
                 note="circular blocks of >= 10 integrated correlation times of each run's mean phi, I and mu; "
                      "enough_blocks false: fewer than 8 blocks, the error is a rough guide only; "
                      "no error (null) when a run has fewer than 2 blocks")
+
+
+def run_blocks(t, a, density, layered):
+    """The blocks a run's frames are resampled in: the frame interval, the integrated
+    correlation times of the run's mean phi, I and mu, the block length (frames, at least
+    ten correlation times) and how many whole blocks the recording holds."""
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else float("nan")
+    phi_t, I_t, mu_t = derive_per_frame(a, density, layered)
+    taus = {"phi": steady.autocorr_time(phi_t, dt), "mu": steady.autocorr_time(mu_t, dt),
+            "I": steady.autocorr_time(I_t, dt)}
+    finite = [v for v in taus.values() if math.isfinite(v)]
+    block = steady.block_length(max(finite), dt) if finite else len(t)
+    return dict(frame_interval=dt, autocorr_time=taus, block_frames=block, blocks=max(1, len(t) // block))
+
+
+def resample(rng, a, block):
+    """One bootstrap draw of the frames a[frame, ...] in circular blocks: ceil(n / block)
+    random starts, each block wrapping round the end, cut to n frames, so that every
+    frame is equally likely to be drawn."""
+    n = len(a)
+    starts = rng.integers(0, n, size=-(-n // block))
+    return a[((starts[:, None] + np.arange(block)[None, :]) % n).ravel()[:n]]
 
 
 def derive_per_frame(a, density, layered):

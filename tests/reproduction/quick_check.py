@@ -58,6 +58,18 @@ for key, group, tol in (("phi_c", "phi_I", 0.002), ("A", "phi_I", 0.01)):
         failures.append("%s: %.5f from the frames, %.5f from the stored profiles" % (key, a, b))
 if not os.path.exists(os.path.join(work, "report.md")):
     failures.append("no report.md")
+else:
+    # The non-local branch table: a row for each finished geometry (the chute, the
+    # gravity cells, the hopper), each with a highest phi.
+    with open(os.path.join(work, "report.md")) as f:
+        text = f.read()
+    part = text.split("### The non-local branch of each geometry", 1)
+    rows = [l for l in (part[1].split("\n### ")[0].splitlines() if len(part) == 2 else [])
+            if l.startswith("| ") and not l.startswith("| run ")]
+    names = {l.split("|")[1].strip() for l in rows}
+    expected = {"chute", "gravity_hooke", "gravity_hooke_linear", "gravity_hertz", "hopper"}
+    if names != expected:
+        failures.append("report.md: non-local branch rows for %s, expected %s" % (sorted(names), sorted(expected)))
 if failures:
     print("FAILED: " + "; ".join(failures))
     sys.exit(1)

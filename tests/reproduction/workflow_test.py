@@ -14,7 +14,7 @@ import numpy as np
 
 REPRO = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "reproduction")
 sys.path.insert(0, REPRO)
-from pipeline import conventions, profile_fits, runs, simulate, steady, store  # noqa: E402
+from pipeline import conventions, nonlocal_branch, profile_fits, runs, simulate, steady, store  # noqa: E402
 
 
 def ar1(n, rho, seed):
@@ -120,6 +120,48 @@ class Conventions(unittest.TestCase):
         self.assertEqual(got[(fields, local, "I >= 0.01")]["points"], 5)  # the slowest point has I = 0.0088
         # No frame stored d_volume: no volume-weighted row.
         self.assertFalse(any(k[1] == dict(conventions.DIAMETER)["volume"] for k in got))
+
+
+def write_cell(d, run, I_and_phi, frames=10, dm=8e-4, rho=2500.0, P=100.0):
+    """A run's stored frame profiles: positions at the given (I, phi), layered, the same every frame."""
+    F = profile_fits.FIELDS
+    os.makedirs(os.path.join(d, run))
+    store.save_json(os.path.join(d, run, "state.json"), dict(t_steady=0.0))
+    rows = []
+    for p, (I, phi) in enumerate(I_and_phi):
+        v = dict.fromkeys(F, 0.0)
+        v.update(phi=phi, d=dm, sigma_xx=P, sigma_yy=P, sigma_zz=P, sigma_xz=0.4 * P, dvx_dz=I * math.sqrt(P / rho) / dm)
+        rows.append(",".join([run, str(p), "0", "0", "0"] + ["%.17g" % v[k] for k in F]))
+    header = "series,position,x,y,z," + ",".join(F)
+    store.append_frame_profiles(os.path.join(d, run), [(0.1 * (k + 1), header, rows) for k in range(frames)])
+
+
+class NonlocalBranch(unittest.TestCase):
+    def test_the_departure_is_the_highest_I_below_the_local_range_where_phi_is_over_the_line(self):
+        line = lambda I: 0.59 - 0.13 * I  # noqa: E731
+        with tempfile.TemporaryDirectory() as d:
+            write_cell(d, "a", [(I, line(I)) for I in (0.01, 0.03, 0.1)])
+            write_cell(d, "b", [(I, line(I)) for I in (0.2, 0.4, 0.6)])
+            # Over the line by 0.02 and 0.01 at I = 0.001 and 0.005; by 0.004 (less than
+            # ABOVE) at 0.01; by 0.01 again at I = 0.5, near a wall, outside the search.
+            over = {0.001: 0.02, 0.005: 0.01, 0.01: 0.004, 0.05: 0.0, 0.1: 0.0, 0.2: 0.0, 0.5: 0.01}
+            write_cell(d, "geometry", [(I, line(I) + v) for I, v in over.items()])
+            (r,) = nonlocal_branch.branches([("geometry", True)], ["a", "b"], d, 2500.0, replicates=20)
+        self.assertAlmostEqual(r["line_phi_c"], 0.59, places=9)
+        self.assertAlmostEqual(r["line_A"], 0.13, places=9)
+        self.assertAlmostEqual(r["departure_I"], 0.005, places=9)
+        self.assertAlmostEqual(r["phi_max"], line(0.001) + 0.02, places=9)
+        self.assertAlmostEqual(r["I_at_phi_max"], 0.001, places=9)
+        self.assertAlmostEqual(r["max_above_line"], 0.02, places=9)
+        # Every frame the same: the resampled frames give the same answer.
+        self.assertAlmostEqual(r["departure_I_se"], 0.0, places=12)
+        self.assertEqual(r["blocks"], 10)
+        self.assertTrue(nonlocal_branch.markdown([r])[2].startswith("| geometry | 10 | 10 x 1 frames | 0.005 (0.005-0.005) |"))
+
+    def test_no_position_over_the_line_gives_no_departure(self):
+        b = nonlocal_branch.branch([0.001, 0.01, 0.1], [0.59, 0.588, 0.577], dict(phi_c=0.59, A=0.13))
+        self.assertTrue(math.isnan(b["departure_I"]))
+        self.assertAlmostEqual(b["phi_max"], 0.59)
 
 
 class StoredFrameProfiles(unittest.TestCase):
