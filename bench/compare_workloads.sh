@@ -308,6 +308,19 @@ if cores:
     else:
         print(" The 1-process and 1-thread runs were not pinned.")
     print()
+    # Per round: the latency beside the box's 2/1 ratio (the host may move the vCPUs
+    # between rounds, and the ratio follows the latency).
+    per_round = []
+    for p in sorted(glob.glob(f"{work}/latency.*.txt"), key=lambda p: int(p.split(".")[-2])):
+        r = p.split(".")[-2]
+        one = [b["particle_steps_per_second"] for q in glob.glob(f"{work}/bench.box.{r}.1.json") for b in json.load(open(q))["benchmarks"]]
+        two = [b["particle_steps_per_second"] for q in glob.glob(f"{work}/bench.box.{r}.2.json") for b in json.load(open(q))["benchmarks"]]
+        ns = [float(l.split(",")[1].split()[0]) for l in open(p) if "one way" in l]
+        if one and two and ns:
+            per_round.append("round %s: %.0f ns, %.2f" % (r, ns[0], two[0] / one[0]))
+    if per_round:
+        print("Per round, the line's one-way latency and the box's engine-only 2/1 thread ratio: " + "; ".join(per_round) + ".")
+        print()
 for w in workloads:
     for r in sorted(glob.glob(f"{work}/lig.{w}.*.out"))[:1]:
         builds = [l.split()[-1] for l in open(r) if l.startswith("Neighbor list builds")]
