@@ -17,14 +17,21 @@ namespace dilatant {
 class ForceTaskPlan {
  public:
   /// Pair slots per force task, at most about; tasks are whole rows. Large enough
-  /// that most pairs have both particles in one task (see remote_column_end). The
+  /// that most pairs have both particles in one task (see remote_column_end): the
+  /// particles are in cell order, z slowest, so a task is a slab of the bed, and a
+  /// slab one or two particle layers thick sends most of its pairs across its faces
+  /// (remote j, shared blocks). 8192 slots made 24-32 such slabs of the 44,400 and
+  /// 51,800 beds and the hopper; 32768 makes 8, and ran them 1.26x, 1.42x and 1.13x
+  /// faster on 1 thread, 1.14x, 1.25x, 1.08x on 2, the 7400 beds (8 tasks either way)
+  /// and the 1,065,600 bed (strips of a 115 mm wide layer either way) unchanged
+  /// (bench/results/2026-12-22-task-size-amd-epyc-zen5.md). The
   /// task count is rounded up to a multiple of task_multiple, so that 2 or 4
   /// threads get equal shares of a small system, and so that when one core runs
   /// slower (a busy SMT sibling, a lower clock) the other can take over whole
   /// tasks: with 4 tasks it could take at most one of the slow thread's two
   /// (measured: 8 tasks 1.14x on 2 threads with one thread 1.67x slower, 0.98x
   /// with both at full speed).
-  static constexpr std::size_t task_slots = 8192;
+  static constexpr std::size_t task_slots = 32768;
   static constexpr std::size_t task_multiple = 8;
   /// Particles per block: the skin check's blocks, which the integrator finishes.
   static constexpr std::size_t block = NeighborList::check_block;
