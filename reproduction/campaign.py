@@ -6,7 +6,7 @@ them, reproduction/run.sh calls Snakemake (reproduction/README.md).
   campaign.py simulate  --profile P --run NAME ...          one run (resumable, --deadline)
   campaign.py analyze   --profile P --group G ...           dilatant-analyze over a group's frames
   campaign.py block-fits --profile P --group G ...          fits + block bootstrap from stored profiles
-  campaign.py status    --profile P --bindir B             each run's state (what has run, what is left)
+  campaign.py status    --profile P --bindir B [--doc F]   each run's state (what has run, what is left)
   campaign.py reopen    --profile P --bindir B --run NAME  a run that finished drifting records on
   campaign.py report    --profile P ...                     constants, figures, report.md
 """
@@ -20,7 +20,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
-from pipeline import analysis, profile_fits, runs as runlist, simulate, store  # noqa: E402
+from pipeline import analysis, profile_fits, runs as runlist, simulate, status_doc, store  # noqa: E402
 
 T0 = time.time()
 
@@ -91,26 +91,26 @@ def cmd_block_fits(a):
 
 
 def cmd_status(a):
-    """Each run's state from the stored results: what has run and what is left."""
-    print("| run | phase | simulated [s] | steady from [s] | stationary | recorded [s] | wall [h] |")
-    print("|---|---|---|---|---|---|---|")
-    for r in resolved_runs(a.profile, a.bindir):
-        st = store.load_json(os.path.join(a.results, r["name"], "state.json"))
-        if not st:
-            print("| %s | not started | | | | | |" % r["name"])
-            continue
-        wall = (st.get("wall_spinup", 0) + st.get("wall_record", 0)) / 3600
-        t = st.get("t_end", st.get("t_steady", st["t"]) + st.get("t_recorded", 0))
-        # Steady at the end of the spin-up, and (once finished) over the whole recording.
-        stationary = {True: "yes", False: "**no**"}.get(st.get("converged"), "-")
-        if st.get("converged") and not st.get("record_check", {}).get("ok", True):
-            stationary = "**no**: drifts in the recording"
-        print("| %s | %s | %.2f | %s | %s | %.2f | %.2f |" % (
-            r["name"], "finished" if st["phase"] == "done" else st["phase"] +
-            (" (checkpoint stored)" if os.path.exists(os.path.join(a.results, r["name"], "checkpoint.tar.xz"))
-             else ""), t, ("%.2f" % st["t_steady"] + (" (moved on %.1f)" % st["slid"] if st.get("slid") else ""))
-            if "t_steady" in st else "-",
-            stationary, st.get("t_recorded", 0), wall))
+    """Each run's state from the stored results: what has run and what is left; with
+    --doc, that and the finished runs' branch and convention tables written into the
+    document's campaign-status block (pipeline/status_doc.py)."""
+    runs = resolved_runs(a.profile, a.bindir)
+    if not a.doc:
+        print("\n".join(status_doc.run_table(runs, a.results)))
+        return 0
+    import tomllib
+
+    configs = [os.path.join(a.results, r["name"], "config.toml") for r in runs]
+    configs = [c for c in configs if os.path.exists(c)]
+    if not configs:
+        sys.exit("campaign.py status --doc: no stored run in %s yet" % a.results)
+    with open(configs[0], "rb") as f:
+        density = tomllib.load(f)["material"]["density"]
+    try:
+        status_doc.write(a.doc, runs, a.results, density)
+    except (OSError, ValueError) as e:
+        sys.exit("campaign.py status --doc: %s" % e)
+    log("campaign status written into %s" % a.doc)
     return 0
 
 
@@ -184,6 +184,9 @@ def parser():
     p.add_argument("--out", required=True, help="JSON file")
     p.set_defaults(func=cmd_block_fits)
     p = common(sub.add_parser("status", help="each run's state (a Markdown table)"))
+    p.add_argument("--doc", default=None,
+                   help="write the state and the finished runs' tables between this Markdown file's "
+                        "campaign-status markers instead (docs/reproduction.md)")
     p.set_defaults(func=cmd_status)
     p = common(sub.add_parser("reopen", help="a run that finished drifting records on"))
     p.add_argument("--run", required=True)

@@ -45,8 +45,12 @@ def branches(geometries, shear, results, density, replicates=200, seed=1):
     cells = []
     for n in shear:
         t, a = profile_fits.load_run(results, n)
+        if len(t) == 0:
+            continue  # nothing recorded after its steady state yet
         cells.append((a, profile_fits.run_blocks(t, a, density, True)["block_frames"]))
     line = profile_fits.pooled_fit([np.nanmean(a, axis=0) for a, _ in cells], density, True)
+    if "phi_c" not in line:
+        return []
     runs = []
     for name, layered in geometries:
         t, a = profile_fits.load_run(results, name)

@@ -146,7 +146,7 @@ def run_blocks(t, a, density, layered):
     taus = {"phi": steady.autocorr_time(phi_t, dt), "mu": steady.autocorr_time(mu_t, dt),
             "I": steady.autocorr_time(I_t, dt)}
     finite = [v for v in taus.values() if math.isfinite(v)]
-    block = steady.block_length(max(finite), dt) if finite else len(t)
+    block = steady.block_length(max(finite), dt) if finite else max(1, len(t))
     return dict(frame_interval=dt, autocorr_time=taus, block_frames=block, blocks=max(1, len(t) // block))
 
 

@@ -14,7 +14,7 @@ import numpy as np
 
 REPRO = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "reproduction")
 sys.path.insert(0, REPRO)
-from pipeline import conventions, nonlocal_branch, profile_fits, runs, simulate, steady, store  # noqa: E402
+from pipeline import conventions, nonlocal_branch, profile_fits, runs, simulate, status_doc, steady, store  # noqa: E402
 
 
 def ar1(n, rho, seed):
@@ -162,6 +162,39 @@ class NonlocalBranch(unittest.TestCase):
         b = nonlocal_branch.branch([0.001, 0.01, 0.1], [0.59, 0.588, 0.577], dict(phi_c=0.59, A=0.13))
         self.assertTrue(math.isnan(b["departure_I"]))
         self.assertAlmostEqual(b["phi_max"], 0.59)
+
+
+class StatusDoc(unittest.TestCase):
+    def test_the_block_between_the_markers_is_the_stored_results_state(self):
+        line = lambda I: 0.59 - 0.13 * I  # noqa: E731
+        with tempfile.TemporaryDirectory() as d:
+            write_cell(d, "a", [(I, line(I)) for I in (0.01, 0.03, 0.1)])
+            write_cell(d, "b", [(I, line(I)) for I in (0.2, 0.4, 0.6)])
+            write_cell(d, "geo", [(0.001, line(0.001) + 0.03), (0.05, line(0.05)), (0.2, line(0.2))])
+            for run in ("a", "b", "geo"):
+                with open(os.path.join(d, run, "config.toml"), "w") as f:
+                    f.write("[particles]\nmean_diameter = 8e-4\ndiameter_min_ratio = 0.8\ndiameter_max_ratio = 1.2\n"
+                            "[material]\ndensity = 2500.0\n")
+                store.save_json(os.path.join(d, run, "state.json"),
+                                dict(phase="done", t=1.0, t_steady=0.0, t_recorded=1.0, t_end=1.0, converged=True))
+            runs_ = [dict(name="a", group="shear"), dict(name="b", group="shear"), dict(name="geo", group="other"),
+                     dict(name="later", group="shear")]
+            doc = os.path.join(d, "page.txt")  # a Markdown page
+            with open(doc, "w") as f:
+                f.write("# Title\nbefore\n%s\nold state\n%s\nafter\n" % (status_doc.BEGIN, status_doc.END))
+            status_doc.write(doc, runs_, d, 2500.0)
+            with open(doc) as f:
+                text = f.read()
+        self.assertTrue(text.startswith("# Title\nbefore\n" + status_doc.BEGIN + "\n"))
+        self.assertTrue(text.endswith(status_doc.END + "\nafter\n"))
+        self.assertNotIn("old state", text)
+        self.assertIn("3 of 4 runs finished, 0 recording, 0 in spin-up, 1 not started", text)
+        self.assertIn("| later | not started |", text)
+        self.assertIn("| a | finished | 1.00 | 0.00 | yes | 1.00 |", text)
+        self.assertIn("| geo | 10 | 10 x 1 frames | 0.001 (0.001-0.001) |", text)  # the branch table
+        self.assertIn("| 2 | 6 | 0.5900 | 0.1300 |", text)  # the default convention's fit: 2 runs, 6 points
+        with self.assertRaises(ValueError):
+            status_doc.replace("no markers here", "x")
 
 
 class StoredFrameProfiles(unittest.TestCase):

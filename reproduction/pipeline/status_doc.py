@@ -1,0 +1,83 @@
+"""The campaign's state as Markdown, from the stored results alone: each run's phase
+(`campaign.py status`), and from the finished runs the non-local branch of every
+geometry and the shear cells' fits under each convention. `campaign.py status --doc
+FILE` writes it between FILE's markers (docs/reproduction.md, the study profile's
+section), so that the page shows what the stored results hold, whoever ran them."""
+
+import os
+
+from . import conventions, nonlocal_branch, store
+
+BEGIN = "<!-- campaign-status:begin (campaign.py status --doc; do not edit by hand) -->"
+END = "<!-- campaign-status:end -->"
+
+
+def run_table(runs, results):
+    """One row per run: phase, simulated time, steady-state start, stationarity, recorded time, wall hours."""
+    out = ["| run | phase | simulated [s] | steady from [s] | stationary | recorded [s] | wall [h] |",
+           "|---|---|---|---|---|---|---|"]
+    for r in runs:
+        st = store.load_json(os.path.join(results, r["name"], "state.json"))
+        if not st:
+            out.append("| %s | not started | | | | | |" % r["name"])
+            continue
+        wall = (st.get("wall_spinup", 0) + st.get("wall_record", 0)) / 3600
+        t = st.get("t_end", st.get("t_steady", st["t"]) + st.get("t_recorded", 0))
+        # Steady at the end of the spin-up, and (once finished) over the whole recording.
+        stationary = {True: "yes", False: "**no**"}.get(st.get("converged"), "-")
+        if st.get("converged") and not st.get("record_check", {}).get("ok", True):
+            stationary = "**no**: drifts in the recording"
+        stored = os.path.exists(os.path.join(results, r["name"], store.CHECKPOINT))
+        phase = "finished" if st["phase"] == "done" else st["phase"] + (" (checkpoint stored)" if stored else "")
+        steady = ("%.2f" % st["t_steady"] + (" (moved on %.1f)" % st["slid"] if st.get("slid") else "")
+                  if "t_steady" in st else "-")
+        out.append("| %s | %s | %.2f | %s | %s | %.2f | %.2f |" % (r["name"], phase, t, steady, stationary,
+                                                                   st.get("t_recorded", 0), wall))
+    return out
+
+
+def finished(runs, results):
+    return [r for r in runs if (store.load_json(os.path.join(results, r["name"], "state.json")) or {}).get("phase")
+            == "done"]
+
+
+def block(runs, results, density):
+    """The Markdown between the markers."""
+    done = finished(runs, results)
+    phases = [(store.load_json(os.path.join(results, r["name"], "state.json")) or {}).get("phase") for r in runs]
+    counts = "%d of %d runs finished, %d recording, %d in spin-up, %d not started" % (
+        phases.count("done"), len(runs), phases.count("record"), phases.count("spinup"), phases.count(None))
+    L = ["_From the stored results (`campaign.py status --doc`): %s; wall hours include time a run spent "
+         "stopped._" % counts, ""]
+    L += run_table(runs, results) + [""]
+    shear = [r["name"] for r in done if r["group"] == "shear"]
+    geometries = [(r["name"], r["group"] != "hopper") for r in done if r["group"] not in ("shear", "mass")]
+    if len(shear) >= 2 and geometries:
+        L += ["The non-local branch of each finished geometry against the line of the %d finished shear cells "
+              "(pipeline/nonlocal_branch.py: where phi lies more than %g over it below I = %g, and the highest phi; "
+              "95 %% ranges of block-bootstrap replicates that resample the cells' and the geometry's frames; the "
+              "study: phi leaves the line below I ~ 0.1 and approaches ~0.64):" % (
+                  len(shear), nonlocal_branch.ABOVE, nonlocal_branch.LOCAL_TOP), ""]
+        L += nonlocal_branch.markdown(nonlocal_branch.branches(geometries, shear, results, density)) + [""]
+    if shear:
+        L += ["The shear-cell fits under each convention the study leaves open (pipeline/conventions.py), from "
+              "the %d finished cells (%s); the study: phi_c 0.592, A 0.127, mu_s 0.374:" % (len(shear),
+                                                                                            ", ".join(shear)), ""]
+        L += conventions.markdown(conventions.table_rows(shear, results)) + [""]
+    return "\n".join(L).rstrip("\n") + "\n"
+
+
+def replace(text, new_block, path="the document"):
+    """text with the part between BEGIN and END replaced by new_block."""
+    a, b = text.find(BEGIN), text.find(END)
+    if a < 0 or b < a:
+        raise ValueError("%s: no '%s' ... '%s' markers, in that order, for the campaign status" % (path, BEGIN, END))
+    return text[:a + len(BEGIN)] + "\n" + new_block + text[b:]
+
+
+def write(doc, runs, results, density):
+    with open(doc) as f:
+        text = f.read()
+    text = replace(text, block(runs, results, density), doc)
+    with open(doc, "w") as f:
+        f.write(text)
