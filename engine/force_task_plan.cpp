@@ -18,11 +18,13 @@ void ForceTaskPlan::cut_tasks(const NeighborList& list) {
   // wall's, which have no pairs among themselves) join the last task rather than make
   // a task without pairs, which would leave one thread of two a task short.
   task_start_.assign(1, 0);
-  for (std::size_t a = 0; a < n && task_start_.size() < tasks; ++a) {
-    const std::size_t cut = pairs * task_start_.size() / tasks;
-    if (list.row_end(a) >= cut && list.row_end(a) > list.row_begin(task_start_.back()) && a + 1 < n)
+  // The slot count at which the next task starts: a division per task, not per particle.
+  std::size_t cut = pairs / tasks;
+  for (std::size_t a = 0; a < n && task_start_.size() < tasks; ++a)
+    if (list.row_end(a) >= cut && list.row_end(a) > list.row_begin(task_start_.back()) && a + 1 < n) {
       task_start_.push_back(a + 1);
-  }
+      cut = pairs * task_start_.size() / tasks;
+    }
   task_start_.push_back(n);
 }
 
