@@ -163,6 +163,78 @@ void NeighborList::keep_build_positions(const ParticleStore& p, Scheduler& s) {
     for (std::size_t a = begin; a < end; ++a) x0_[a] = p.x[a], y0_[a] = p.y[a], z0_[a] = p.z[a];
   });
   block_bound_.assign((n + check_block - 1) / check_block, DisplacementBound{{0, 0, 0}, {0, 0, 0}, 0});
+  near_ready_ = false;
+}
+
+void NeighborList::find_near_pairs(const ParticleStore& p) const {
+  near_ready_ = true;
+  near_.clear();
+  local_usable_ = false;
+  const std::size_t n = x0_.size(), blocks = block_bound_.size();
+  int axis = -1;  // the bounded axis the sweep sorts by
+  for (int a = 2; a >= 0; --a)
+    if (!periodic_[static_cast<std::size_t>(a)]) axis = a;
+  if (axis < 0 || n == 0) return;  // periodic on every axis: no distance to bound
+  double rmax = 0;
+  for (std::size_t k = 0; k < n; ++k) rmax = std::max(rmax, p.radius[k]);
+  const double reach = 2 * rmax + skin_ + 2 * local_reach * skin_;
+  // Each block's bounding box over the bounded axes (the periodic ones are left
+  // unbounded: a distance there may wrap).
+  const double* x0[3] = {x0_.data(), y0_.data(), z0_.data()};
+  std::vector<std::array<double, 6>> box(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::array<double, 6>& q = box[b];
+    for (int a = 0; a < 3; ++a) q[static_cast<std::size_t>(a)] = 1e308, q[static_cast<std::size_t>(a) + 3] = -1e308;
+    for (std::size_t k = b * check_block; k < std::min(n, (b + 1) * check_block); ++k)
+      for (std::size_t a = 0; a < 3; ++a) q[a] = std::min(q[a], x0[a][k]), q[a + 3] = std::max(q[a + 3], x0[a][k]);
+  }
+  std::vector<int32_t> order(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) order[b] = static_cast<int32_t>(b);
+  const auto s_axis = static_cast<std::size_t>(axis);
+  std::sort(order.begin(), order.end(), [&](int32_t u, int32_t v) {
+    return box[static_cast<std::size_t>(u)][s_axis] < box[static_cast<std::size_t>(v)][s_axis] ||
+           (box[static_cast<std::size_t>(u)][s_axis] == box[static_cast<std::size_t>(v)][s_axis] && u < v);
+  });
+  const std::size_t limit = near_pairs_per_block * blocks;
+  for (std::size_t u = 0; u < blocks; ++u) {
+    const std::array<double, 6>& A = box[static_cast<std::size_t>(order[u])];
+    for (std::size_t v = u; v < blocks; ++v) {
+      const std::array<double, 6>& B = box[static_cast<std::size_t>(order[v])];
+      if (B[s_axis] - A[s_axis + 3] > reach) break;  // sorted by the low edge: the rest are further
+      double gap_sq = 0;
+      for (std::size_t a = 0; a < 3; ++a) {
+        if (periodic_[a]) continue;
+        const double gap = std::max({0.0, B[a] - A[a + 3], A[a] - B[a + 3]});
+        gap_sq += gap * gap;
+      }
+      if (gap_sq > reach * reach) continue;
+      if (near_.size() == limit) {  // not compact: condition (c) would cost more than it saves
+        near_.clear();
+        return;
+      }
+      near_.emplace_back(std::min(order[u], order[v]), std::max(order[u], order[v]));
+    }
+  }
+  local_usable_ = true;
+}
+
+bool NeighborList::local_holds(const std::vector<DisplacementBound>& blocks, double margin) const {
+  if (!local_usable_ || blocks.size() != block_bound_.size()) return false;
+  const double cap = local_reach * skin_ * (1 - margin);
+  // Written so that NaN fails.
+  for (const DisplacementBound& b : blocks)
+    if (!(b.length <= cap)) return false;
+  const double skin_sq = skin_ * skin_ * (1 - margin);
+  for (const auto& [u, v] : near_) {
+    const DisplacementBound &A = blocks[static_cast<std::size_t>(u)], &B = blocks[static_cast<std::size_t>(v)];
+    double range_sq = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double range = std::max(A.hi[a], B.hi[a]) - std::min(A.lo[a], B.lo[a]);
+      range_sq += range * range;
+    }
+    if (!(range_sq <= skin_sq)) return false;
+  }
+  return true;
 }
 
 void NeighborList::widen_block(std::size_t begin, const DisplacementBound& step) {
@@ -200,7 +272,7 @@ bool NeighborList::both_fail(const Displacements& d, double margin) const {
     const double range = std::max(0.0, d.hi[a]) - std::min(0.0, d.lo[a]);
     range_sq += range * range;
   }
-  const bool ranges_hold = rule_ == SkinRule::half_skin_or_ranges && range_sq <= skin_sq * (1 - margin);  // (b)
+  const bool ranges_hold = rule_ != SkinRule::half_skin && range_sq <= skin_sq * (1 - margin);  // (b)
   return !(half_skin_holds || ranges_hold);
 }
 
@@ -241,6 +313,9 @@ bool NeighborList::needs_rebuild(const ParticleStore& p, Scheduler& s) {
   // Margin: the rounding of the sums above, so that the bounds never answer
   // differently from the measurement.
   if (!nan && !both_fail(joined, 1e-9)) return false;
+  const bool local = rule_ == SkinRule::half_skin_or_ranges_or_local;
+  if (local && !near_ready_) find_near_pairs(p);
+  if (!nan && local && local_holds(block_bound_, 1e-9)) return false;
 
   // Undecided: measure every block, which also makes the bounds exact again.
   std::vector<Displacements> measured(blocks);
@@ -249,7 +324,7 @@ bool NeighborList::needs_rebuild(const ParticleStore& p, Scheduler& s) {
     for (std::size_t k = first; k < last; ++k) {
       const Displacements m = measure(p, k * check_block, std::min(n, (k + 1) * check_block));
       measured[k] = m;
-      block_bound_[k] = {{m.lo[0], m.lo[1], m.lo[2]}, {m.hi[0], m.hi[1], m.hi[2]}, std::sqrt(m.length_sq) * (1 + 1e-12)};
+      block_bound_[k] = bound_of(m);
     }
   });
   return beyond_skin(measured);
@@ -257,7 +332,15 @@ bool NeighborList::needs_rebuild(const ParticleStore& p, Scheduler& s) {
 
 bool NeighborList::beyond_skin(const ParticleStore& p) const {
   if (x0_.size() != p.size()) return true;
-  return beyond_skin({measure(p, 0, p.size())});
+  if (rule_ == SkinRule::half_skin_or_ranges_or_local && !near_ready_) find_near_pairs(p);
+  std::vector<Displacements> measured(block_bound_.size());
+  for (std::size_t k = 0; k < measured.size(); ++k)
+    measured[k] = measure(p, k * check_block, std::min(p.size(), (k + 1) * check_block));
+  return beyond_skin(measured);
+}
+
+DisplacementBound NeighborList::bound_of(const Displacements& m) {
+  return {{m.lo[0], m.lo[1], m.lo[2]}, {m.hi[0], m.hi[1], m.hi[2]}, std::sqrt(m.length_sq) * (1 + 1e-12)};
 }
 
 bool NeighborList::beyond_skin(const std::vector<Displacements>& measured) const {
@@ -267,7 +350,11 @@ bool NeighborList::beyond_skin(const std::vector<Displacements>& measured) const
     for (int a = 0; a < 3; ++a) all.lo[a] = std::min(all.lo[a], m.lo[a]), all.hi[a] = std::max(all.hi[a], m.hi[a]);
     all.length_sq = std::max(all.length_sq, m.length_sq);
   }
-  return both_fail(all, 0);
+  if (!both_fail(all, 0)) return false;
+  if (rule_ != SkinRule::half_skin_or_ranges_or_local) return true;
+  std::vector<DisplacementBound> bounds(measured.size());
+  for (std::size_t k = 0; k < measured.size(); ++k) bounds[k] = bound_of(measured[k]);
+  return !local_holds(bounds, 0);
 }
 
 }  // namespace dilatant
@@ -316,6 +403,7 @@ void NeighborList::load(BinaryReader& r, std::size_t particles) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   block_bound_.assign((x0_.size() + check_block - 1) / check_block,
                       DisplacementBound{{-inf, -inf, -inf}, {inf, inf, inf}, inf});
+  near_ready_ = false;
 }
 
 }  // namespace dilatant

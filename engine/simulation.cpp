@@ -45,11 +45,17 @@ Simulation::Simulation(const Domain& domain, std::vector<Material> materials, co
     for (std::size_t b = 0; b < m; ++b) material_pairs_[a * m + b] = combine(materials_[a], materials_[b]);
   pairs_.set_materials(material_pairs_, static_cast<int>(m));
   wall_contacts_.set_materials(material_pairs_, static_cast<int>(m));
+  neighbors_.set_periodic(domain_.periodic);
+}
+
+void Simulation::choose_skin_rule() {
   // With LIGGGHTS's history kept until a rebuild, when lists are rebuilt is physics:
-  // LIGGGHTS's own rule then.
-  neighbors_.set_skin_rule(settings_.contact.history == HistoryMode::keep_until_rebuild
-                               ? NeighborList::SkinRule::half_skin
-                               : NeighborList::SkinRule::half_skin_or_ranges);
+  // LIGGGHTS's own rule then. Otherwise the ranges too, and without walls (whose
+  // candidate lists need every displacement within the skin) the blocks' local ranges.
+  using Rule = NeighborList::SkinRule;
+  neighbors_.set_skin_rule(settings_.contact.history == HistoryMode::keep_until_rebuild ? Rule::half_skin
+                           : walls_.empty()                                             ? Rule::half_skin_or_ranges_or_local
+                                                                                        : Rule::half_skin_or_ranges);
 }
 
 void Simulation::add_particle(const ParticleInit& p) {
@@ -99,6 +105,7 @@ void Simulation::setup() {
   update_index_of_id();
   check_positions_near_domain("");
   check_cell_count();
+  choose_skin_rule();
   rebuild(true);
   compute_forces(ForcePass::setup);  // also reports overlaps beyond the sane fraction
   check_health("set-up");
@@ -449,6 +456,7 @@ void Simulation::load_checkpoint(BinaryReader& r) {
   update_index_of_id();
   update_kick_factors();
   bin_grid();  // read by the walls' candidate search between rebuilds (refresh_if_moved)
+  choose_skin_rule();
   set_up_ = true;
 }
 

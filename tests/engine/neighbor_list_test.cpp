@@ -72,6 +72,26 @@ double distance_sq(const Case& c, std::size_t a, std::size_t b) {
   return s;
 }
 
+// The same gas with its particles in order of height, as the engine's cell order
+// leaves a bed bounded in z: each check block is then a compact slab.
+Case layered_case(std::size_t n, uint64_t seed) {
+  const Case r = random_case(n, seed);
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r.store.z[a] < r.store.z[b]; });
+  Case c;
+  c.domain = r.domain, c.skin = r.skin;
+  for (std::size_t k : order) {
+    ParticleInit p;
+    p.id = r.store.id[k];
+    p.position = {r.store.x[k], r.store.y[k], r.store.z[k]};
+    p.radius = r.store.radius[k];
+    p.group = r.store.is_free(k) ? Group::free : Group::kinematic;
+    c.store.add(p, 2500.0);
+  }
+  return c;
+}
+
 // The list of case c as the engine builds it: cells of 2 r_max + skin.
 NeighborList built_list(const Case& c, int threads) {
   double rmax = 0;
@@ -80,7 +100,14 @@ NeighborList built_list(const Case& c, int threads) {
   grid.bin(c.store, c.domain, 2 * rmax + c.skin);
   Scheduler sched(threads);
   NeighborList nl;
+  nl.set_periodic(c.domain.periodic);
   nl.build(c.store, c.domain, grid, c.skin, sched);
+  return nl;
+}
+
+NeighborList built_list(const Case& c, int threads, NeighborList::SkinRule rule) {
+  NeighborList nl = built_list(c, threads);
+  nl.set_skin_rule(rule);
   return nl;
 }
 
@@ -181,10 +208,23 @@ void drift_blocks(Case& c, NeighborList& nl, double dt) {
 // 1 m/s over a shear flow, some of them speeding up, rebuilt whenever it says so. A
 // bound that ever fell below a true displacement would show as a step reported
 // unmoved that has moved.
+// Each rule, on the random gas and on the layered one (where condition (c) of the
+// local ranges compares only the blocks within reach of each other).
+struct RuleCase {
+  NeighborList::SkinRule rule;
+  bool layered;
+  std::size_t particles;
+};
+const RuleCase rule_cases[] = {{NeighborList::SkinRule::half_skin_or_ranges, false, 500},
+                               {NeighborList::SkinRule::half_skin, false, 500},
+                               {NeighborList::SkinRule::half_skin_or_ranges_or_local, false, 500},
+                               {NeighborList::SkinRule::half_skin_or_ranges_or_local, true, 1500}};
+
 TEST(NeighborList, SkinCheckBoundsAgreeWithMeasurement) {
-  Case c = random_case(1500, 13);
+  for (const RuleCase& rc : rule_cases) {
+  Case c = rc.layered ? layered_case(1500, 13) : random_case(1500, 13);
   ParticleStore& p = c.store;
-  NeighborList nl = built_list(c, 1);
+  NeighborList nl = built_list(c, 1, rc.rule);
   const std::vector<Vec3d> v = sheared_velocities(c, 1.0, 1.0, 17);
   for (std::size_t n = 0; n < p.size(); ++n) p.vx[n] = v[n].x, p.vy[n] = v[n].y, p.vz[n] = v[n].z;
   Scheduler sched(2);
@@ -193,13 +233,14 @@ TEST(NeighborList, SkinCheckBoundsAgreeWithMeasurement) {
     for (std::size_t n = 0; n < p.size(); n += 7) p.vx[n] *= 1.01, p.vy[n] *= 1.01, p.vz[n] *= 1.01;  // speeding up
     drift_blocks(c, nl, 1e-6);
     const bool measured = nl.beyond_skin(p);
-    ASSERT_EQ(nl.needs_rebuild(p, sched), measured) << "step " << step;
+    ASSERT_EQ(nl.needs_rebuild(p, sched), measured) << "rule " << static_cast<int>(rc.rule) << ", step " << step;
     if (measured) {
-      nl = built_list(c, 1);
+      nl = built_list(c, 1, rc.rule);
       ++rebuilds;
     }
   }
   EXPECT_GT(rebuilds, 3) << "the particles should move beyond the skin several times";
+  }
 }
 
 // What the check is for: until it fails, every pair that touches (distance <=
@@ -207,18 +248,25 @@ TEST(NeighborList, SkinCheckBoundsAgreeWithMeasurement) {
 // pairs at every step of a stirred shear flow. Particles speed up so that steps
 // near the limit occur for both conditions.
 TEST(NeighborList, ListHoldsEveryTouchingPairUntilTheCheckFails) {
+  for (const RuleCase& rc : rule_cases)
   for (double stir : {0.0, 0.3, 1.0}) {
-    Case c = random_case(500, 29);
+    Case c = rc.layered ? layered_case(rc.particles, 29) : random_case(rc.particles, 29);
     ParticleStore& p = c.store;
-    NeighborList nl = built_list(c, 1);
+    NeighborList nl = built_list(c, 1, rc.rule);
     const std::vector<Vec3d> v = sheared_velocities(c, 2.0, stir, 31);
     for (std::size_t n = 0; n < p.size(); ++n) p.vx[n] = v[n].x, p.vy[n] = v[n].y, p.vz[n] = v[n].z;
     Scheduler sched(1);
-    int rebuilds = 0;
+    int rebuilds = 0, kept_beyond_global = 0;
     for (int step = 0; step < 300; ++step) {
       drift_blocks(c, nl, 1e-6);
-      if (nl.needs_rebuild(p, sched)) {
-        nl = built_list(c, 1);
+      const bool measured = nl.beyond_skin(p);
+      const bool rebuild = nl.needs_rebuild(p, sched);
+      ASSERT_EQ(rebuild, measured) << "rule " << static_cast<int>(rc.rule) << ", step " << step;
+      nl.set_skin_rule(NeighborList::SkinRule::half_skin_or_ranges);
+      kept_beyond_global += !rebuild && nl.beyond_skin(p);  // kept by condition (c) alone
+      nl.set_skin_rule(rc.rule);
+      if (rebuild) {
+        nl = built_list(c, 1, rc.rule);
         ++rebuilds;
         continue;
       }
@@ -230,11 +278,36 @@ TEST(NeighborList, ListHoldsEveryTouchingPairUntilTheCheckFails) {
           const double touch = p.radius[a] + p.radius[b];
           if (distance_sq(c, a, b) > touch * touch) continue;
           ASSERT_TRUE(listed.count({static_cast<int32_t>(a), static_cast<int32_t>(b)}))
-              << "stir " << stir << ", step " << step << ": touching pair " << a << "-" << b << " not listed";
+              << "rule " << static_cast<int>(rc.rule) << (rc.layered ? " layered" : "") << ", stir " << stir
+              << ", step " << step << ": touching pair " << a << "-" << b << " not listed";
         }
     }
     EXPECT_GT(rebuilds, 1) << "stir " << stir;
+    // The layered gas is where condition (c) keeps lists that (b) would rebuild: the
+    // pairs are checked on those steps too.
+    if (rc.layered) EXPECT_GT(kept_beyond_global, 20) << "stir " << stir;
   }
+}
+
+// Condition (c) in a plain shear flow of the layered gas: neighbours move alike, so
+// the list lives several times longer than by the global ranges (b), which wait for
+// the fastest particle to move a skin; with the blocks too close to tell apart (the
+// random gas: every block spans the height) it is no better than (b) without 0.
+TEST(NeighborList, LocalRangesKeepAShearFlowsListLonger) {
+  auto life = [](const Case& c0, NeighborList::SkinRule rule) {
+    Case c = c0;
+    NeighborList nl = built_list(c, 1, rule);
+    for (std::size_t n = 0; n < c.store.size(); ++n)
+      c.store.vx[n] = 1.0 * c.store.z[n] / c.domain.hi.z, c.store.vy[n] = 0, c.store.vz[n] = 0;
+    Scheduler sched(1);
+    int step = 0;
+    while (!nl.needs_rebuild(c.store, sched) && step < 100000) drift_blocks(c, nl, 1e-6), ++step;
+    return step;
+  };
+  const Case layered = layered_case(3000, 37);
+  const int global = life(layered, NeighborList::SkinRule::half_skin_or_ranges);
+  const int local = life(layered, NeighborList::SkinRule::half_skin_or_ranges_or_local);
+  EXPECT_GT(local, 2 * global) << "global ranges " << global << " steps, local " << local;
 }
 
 // In a plain shear flow (x velocities from 0 at the bottom to Vw at the top) the

@@ -4,6 +4,7 @@
 // index lists, per particle, the pairs where it is j. Pairs of two kinematic
 // particles are left out: they never exert forces that matter.
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -39,12 +40,27 @@ class NeighborList {
   //       along a, 0 included: [min(0, min_i dx_ia), max(0, max_i dx_ia)].
   // In a sheared or falling packing the displacements along the flow range from 0
   // to the fastest particle's, so (b) holds about twice as long as (a). Both keep
-  // every |dx_i| <= skin (walls list their candidates with that margin). The list
-  // is rebuilt when both fail. Where the physics depends on when lists are rebuilt
-  // (LIGGGHTS's history kept until a rebuild), only (a) is used, as LIGGGHTS does.
-  enum class SkinRule { half_skin, half_skin_or_ranges };
+  // every |dx_i| <= skin (walls list their candidates with that margin). Without
+  // walls a third condition may hold much longer in a shear flow, where neighbours
+  // move alike however fast the flow:
+  //   (c) every |dx_i| <= local_reach * skin, and for every pair of check blocks A, B
+  //       that were within 2 r_max + skin + 2 local_reach skin of each other at the
+  //       build (their particles' bounding boxes, over the bounded axes), the ranges
+  //       of the displacements over A and B together satisfy sum_a R_a^2 <= skin^2.
+  //   A pair of blocks further apart cannot meet: each particle moved at most
+  //   local_reach skins. (c) is tried only when the blocks are compact (the particles
+  //   in cell order, at most near_pairs_per_block near blocks each on average).
+  // The list is rebuilt when every condition in use fails. Where the physics depends
+  // on when lists are rebuilt (LIGGGHTS's history kept until a rebuild), only (a) is
+  // used, as LIGGGHTS does.
+  enum class SkinRule { half_skin, half_skin_or_ranges, half_skin_or_ranges_or_local };
   void set_skin_rule(SkinRule rule) { rule_ = rule; }
   SkinRule skin_rule() const { return rule_; }
+  static constexpr double local_reach = 8;
+  static constexpr std::size_t near_pairs_per_block = 32;
+  /// Which axes are periodic (condition (c) measures the blocks' distances along the
+  /// others only); the domain's, set once.
+  void set_periodic(const std::array<bool, 3>& periodic) { periodic_ = periodic, near_ready_ = false; }
 
   /// Particles per block of the skin check's bounds.
   static constexpr std::size_t check_block = 128;
@@ -109,8 +125,17 @@ class NeighborList {
   Displacements measure(const ParticleStore& p, std::size_t begin, std::size_t end) const;
   /// Conditions (a) and (b) both fail for these displacements (NaN: they fail).
   bool both_fail(const Displacements& d, double margin) const;
-  /// The same for blocks measured apart, joined (0 included in every range).
+  /// The same for blocks measured apart, joined (0 included in every range), with
+  /// condition (c) over the same blocks where it is in use.
   bool beyond_skin(const std::vector<Displacements>& measured) const;
+  /// Condition (c) for per-block displacements (bounds, or measurements as bounds);
+  /// `margin` as in both_fail. Needs find_near_pairs.
+  bool local_holds(const std::vector<DisplacementBound>& blocks, double margin) const;
+  /// The pairs of blocks condition (c) compares, from the build positions and the
+  /// radii: found at the first check after a build or load (the same in both), kept.
+  void find_near_pairs(const ParticleStore& p) const;
+  /// A block's measurement as the bound needs_rebuild keeps.
+  static DisplacementBound bound_of(const Displacements& m);
 
   AlignedVector<int32_t> i_, j_;      // per slot
   std::vector<int64_t> row_start_;    // per particle + 1
@@ -134,6 +159,11 @@ class NeighborList {
   std::size_t builds_ = 0;
   AlignedVector<double> x0_, y0_, z0_;
   std::vector<DisplacementBound> block_bound_;  // per check_block, since the build (m)
+  std::array<bool, 3> periodic_{{true, true, true}};
+  // Condition (c)'s block pairs: a cache of the build positions and radii.
+  mutable bool near_ready_ = false;   // near_ found for the current build positions
+  mutable bool local_usable_ = false;  // condition (c) applies to this build (compact blocks)
+  mutable std::vector<std::pair<int32_t, int32_t>> near_;  // block pairs A <= B
 };
 
 }  // namespace dilatant

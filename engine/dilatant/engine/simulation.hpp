@@ -121,6 +121,8 @@ class Simulation {
   void translate_walls();
   /// Bins the particles in cells of at least one interaction range (2 r_max + skin).
   void bin_grid();
+  /// The skin check's rule for this run's history mode and walls (NeighborList).
+  void choose_skin_rule();
   void check_cell_count() const;
   void check_positions_near_domain(const std::string& context) const;
   void check_health(const char* where);
