@@ -136,12 +136,21 @@ def write_cell(d, run, I_and_phi, frames=10, dm=8e-4, rho=2500.0, P=100.0):
     store.append_frame_profiles(os.path.join(d, run), [(0.1 * (k + 1), header, rows) for k in range(frames)])
 
 
+def line(I):
+    """The synthetic shear cells' phi(I): phi_c 0.59, A 0.13."""
+    return 0.59 - 0.13 * I
+
+
+def write_line_cells(d):
+    """Two shear cells on line(I), at I 0.01-0.1 and 0.2-0.6."""
+    write_cell(d, "a", [(I, line(I)) for I in (0.01, 0.03, 0.1)])
+    write_cell(d, "b", [(I, line(I)) for I in (0.2, 0.4, 0.6)])
+
+
 class NonlocalBranch(unittest.TestCase):
     def test_the_departure_is_the_highest_I_below_the_local_range_where_phi_is_over_the_line(self):
-        line = lambda I: 0.59 - 0.13 * I  # noqa: E731
         with tempfile.TemporaryDirectory() as d:
-            write_cell(d, "a", [(I, line(I)) for I in (0.01, 0.03, 0.1)])
-            write_cell(d, "b", [(I, line(I)) for I in (0.2, 0.4, 0.6)])
+            write_line_cells(d)
             # Over the line by 0.02 and 0.01 at I = 0.001 and 0.005; by 0.004 (less than
             # ABOVE) at 0.01; by 0.01 again at I = 0.5, near a wall, outside the search.
             over = {0.001: 0.02, 0.005: 0.01, 0.01: 0.004, 0.05: 0.0, 0.1: 0.0, 0.2: 0.0, 0.5: 0.01}
@@ -166,10 +175,8 @@ class NonlocalBranch(unittest.TestCase):
 
 class StatusDoc(unittest.TestCase):
     def test_the_block_between_the_markers_is_the_stored_results_state(self):
-        line = lambda I: 0.59 - 0.13 * I  # noqa: E731
         with tempfile.TemporaryDirectory() as d:
-            write_cell(d, "a", [(I, line(I)) for I in (0.01, 0.03, 0.1)])
-            write_cell(d, "b", [(I, line(I)) for I in (0.2, 0.4, 0.6)])
+            write_line_cells(d)
             write_cell(d, "geo", [(0.001, line(0.001) + 0.03), (0.05, line(0.05)), (0.2, line(0.2))])
             for run in ("a", "b", "geo"):
                 with open(os.path.join(d, run, "config.toml"), "w") as f:
