@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dilatant/engine/domain.hpp"
+#include "dilatant/engine/error.hpp"
 #include "dilatant/engine/simulation.hpp"
 #include "dilatant/engine/task_time_log.hpp"
 #include "physics_support.hpp"
@@ -87,6 +88,39 @@ TEST(TaskTimeLog, RecordsEveryTaskOfEveryPassOnce) {
   }
   EXPECT_EQ(lines[8].run, 4);
   std::remove(path.c_str());
+}
+
+TEST(TaskTimeLog, ALongRunWritesAsItGoesAndHoldsABoundedNumberOfRecords) {
+  const std::string path = temporary_path("long_task_times_");
+  std::remove(path.c_str());
+  const std::size_t passes = 3 * dilatant::TaskTimeLog::held_limit / 8;
+  {
+    dilatant::TaskTimeLog log(path, 0);
+    for (std::size_t pass = 0; pass < passes; ++pass) {
+      log.begin_pass(8);
+      for (std::size_t t = 0; t < 8; ++t) log.record(t, dilatant::TaskTimeLog::Clock::now());
+      ASSERT_LE(log.entries(), dilatant::TaskTimeLog::held_limit + 8);
+    }
+  }
+  int headers = 0;
+  const std::vector<Line> lines = read_lines(path, &headers);
+  EXPECT_EQ(headers, 1);
+  ASSERT_EQ(lines.size(), 8 * passes);  // none lost, none twice
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    EXPECT_EQ(lines[k].pass, static_cast<int>(k / 8));
+    EXPECT_EQ(lines[k].task, static_cast<int>(k % 8));
+  }
+  std::remove(path.c_str());
+}
+
+TEST(TaskTimeLog, AFileThatCannotBeWrittenStopsTheRunBeforeItStarts) {
+  const std::string path = ::testing::TempDir() + "no_such_directory_" + std::to_string(::getpid()) + "/times.txt";
+  try {
+    dilatant::TaskTimeLog log(path, 0);
+    FAIL() << "no error for " << path;
+  } catch (const dilatant::SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("DILATANT_TASK_TIMES=" + path), std::string::npos) << e.what();
+  }
 }
 
 TEST(TaskTimeLog, ASimulationLogsItsPassesWhenTheVariableIsSet) {
