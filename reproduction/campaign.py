@@ -98,16 +98,8 @@ def cmd_status(a):
     if not a.doc:
         print("\n".join(status_doc.run_table(runs, a.results)))
         return 0
-    import tomllib
-
-    configs = [os.path.join(a.results, r["name"], "config.toml") for r in runs]
-    configs = [c for c in configs if os.path.exists(c)]
-    if not configs:
-        sys.exit("campaign.py status --doc: no stored run in %s yet" % a.results)
-    with open(configs[0], "rb") as f:
-        density = tomllib.load(f)["material"]["density"]
     try:
-        status_doc.write(a.doc, runs, a.results, density)
+        status_doc.write(a.doc, runs, a.results)
     except (OSError, ValueError) as e:
         sys.exit("campaign.py status --doc: %s" % e)
     log("campaign status written into %s" % a.doc)

@@ -123,19 +123,9 @@ def constants(fits_path):
 
 
 def branch_rows(runs, states, results):
-    """The non-local branch of every finished geometry against the finished shear cells'
-    line (pipeline/nonlocal_branch.py); none before two shear cells have finished."""
-    import tomllib
-
+    """The non-local branch of every finished geometry (pipeline/nonlocal_branch.py)."""
     done = {r["name"] for r in runs if states.get(r["name"], {}).get("phase") == "done"}
-    shear = [r["name"] for r in runs if r["group"] == "shear" and r["name"] in done]
-    geometries = [(r["name"], r["group"] != "hopper") for r in runs
-                  if r["group"] not in ("shear", "mass") and r["name"] in done]
-    if len(shear) < 2 or not geometries:
-        return []
-    with open(os.path.join(results, shear[0], "config.toml"), "rb") as f:
-        density = tomllib.load(f)["material"]["density"]
-    return nonlocal_branch.branches(geometries, shear, results, density)
+    return nonlocal_branch.of_finished(runs, done, results)
 
 
 def report(profile, runs, work, results, docdir, log=print):

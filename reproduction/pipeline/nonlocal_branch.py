@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from . import profile_fits
+from . import profile_fits, store
 
 # phi over the line by more than this: several times the scatter of the shear cells'
 # own points about it (0.002-0.003 rms in the study profile's cells).
@@ -80,6 +80,24 @@ def branches(geometries, shear, results, density, replicates=200, seed=1):
             row[k + "_ci95"] = [float(np.quantile(vals, 0.025)), float(np.quantile(vals, 0.975))] if ok else None
         rows.append(row)
     return rows
+
+
+def finished_sets(runs, done):
+    """Of the runs whose names are in `done`: the shear cells' names and the geometries
+    (name, layered) whose branch is measured against them."""
+    shear = [r["name"] for r in runs if r["group"] == "shear" and r["name"] in done]
+    geometries = [(r["name"], r["group"] != "hopper") for r in runs
+                  if r["group"] not in ("shear", "mass") and r["name"] in done]
+    return shear, geometries
+
+
+def of_finished(runs, done, results):
+    """branches() of the finished geometries against the finished shear cells; none
+    before two shear cells and a geometry have finished."""
+    shear, geometries = finished_sets(runs, done)
+    if len(shear) < 2 or not geometries:
+        return []
+    return branches(geometries, shear, results, store.material_density(results, shear[0]))
 
 
 def markdown(rows):

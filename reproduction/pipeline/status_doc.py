@@ -36,29 +36,26 @@ def run_table(runs, results):
     return out
 
 
-def finished(runs, results):
-    return [r for r in runs if (store.load_json(os.path.join(results, r["name"], "state.json")) or {}).get("phase")
-            == "done"]
-
-
-def block(runs, results, density):
+def block(runs, results):
     """The Markdown between the markers."""
-    done = finished(runs, results)
-    phases = [(store.load_json(os.path.join(results, r["name"], "state.json")) or {}).get("phase") for r in runs]
+    phases = {r["name"]: (store.load_json(os.path.join(results, r["name"], "state.json")) or {}).get("phase")
+              for r in runs}
+    done = {n for n, ph in phases.items() if ph == "done"}
+    phases = list(phases.values())
     counts = "%d of %d runs finished, %d recording, %d in spin-up, %d not started" % (
         phases.count("done"), len(runs), phases.count("record"), phases.count("spinup"), phases.count(None))
     L = ["_From the stored results (`campaign.py status --doc`): %s; wall hours include time a run spent "
          "stopped._" % counts, ""]
     L += run_table(runs, results) + [""]
-    shear = [r["name"] for r in done if r["group"] == "shear"]
-    geometries = [(r["name"], r["group"] != "hopper") for r in done if r["group"] not in ("shear", "mass")]
-    if len(shear) >= 2 and geometries:
+    shear, _ = nonlocal_branch.finished_sets(runs, done)
+    branch_rows = nonlocal_branch.of_finished(runs, done, results)
+    if branch_rows:
         L += ["The non-local branch of each finished geometry against the line of the %d finished shear cells "
               "(pipeline/nonlocal_branch.py: where phi lies more than %g over it below I = %g, and the highest phi; "
               "95 %% ranges of block-bootstrap replicates that resample the cells' and the geometry's frames; the "
               "study: phi leaves the line below I ~ 0.1 and approaches ~0.64):" % (
                   len(shear), nonlocal_branch.ABOVE, nonlocal_branch.LOCAL_TOP), ""]
-        L += nonlocal_branch.markdown(nonlocal_branch.branches(geometries, shear, results, density)) + [""]
+        L += nonlocal_branch.markdown(branch_rows) + [""]
     if shear:
         L += ["The shear-cell fits under each convention the study leaves open (pipeline/conventions.py), from "
               "the %d finished cells (%s); the study: phi_c 0.592, A 0.127, mu_s 0.374:" % (len(shear),
@@ -75,9 +72,9 @@ def replace(text, new_block, path="the document"):
     return text[:a + len(BEGIN)] + "\n" + new_block + text[b:]
 
 
-def write(doc, runs, results, density):
+def write(doc, runs, results):
     with open(doc) as f:
         text = f.read()
-    text = replace(text, block(runs, results, density), doc)
+    text = replace(text, block(runs, results), doc)
     with open(doc, "w") as f:
         f.write(text)

@@ -19,6 +19,14 @@ import shutil
 import tarfile
 
 
+def material_density(results, name):
+    """The particles' density [kg/m^3] of a stored run, from its config.toml."""
+    import tomllib
+
+    with open(os.path.join(results, name, "config.toml"), "rb") as f:
+        return tomllib.load(f)["material"]["density"]
+
+
 def load_json(path, default=None):
     try:
         with open(path) as f:

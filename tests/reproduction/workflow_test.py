@@ -189,7 +189,7 @@ class StatusDoc(unittest.TestCase):
             doc = os.path.join(d, "page.txt")  # a Markdown page
             with open(doc, "w") as f:
                 f.write("# Title\nbefore\n%s\nold state\n%s\nafter\n" % (status_doc.BEGIN, status_doc.END))
-            status_doc.write(doc, runs_, d, 2500.0)
+            status_doc.write(doc, runs_, d)
             with open(doc) as f:
                 text = f.read()
         self.assertTrue(text.startswith("# Title\nbefore\n" + status_doc.BEGIN + "\n"))
