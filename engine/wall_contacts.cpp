@@ -101,6 +101,7 @@ void WallContacts::build(const std::vector<Wall>& walls, const ParticleStore& p,
   const std::size_t particles = p.size();
   if (walls.empty()) {  // every row empty: no serial pass over the particles per rebuild
     row_start_.assign(particles + 1, 0);
+    particle_.clear();
     return;
   }
   std::vector<std::vector<int32_t>> found(walls.size());
@@ -145,6 +146,13 @@ void WallContacts::build(const std::vector<Wall>& walls, const ParticleStore& p,
   }
   origin_at_build_.resize(walls.size());
   for (std::size_t w = 0; w < walls.size(); ++w) origin_at_build_[w] = walls[w].origin;
+  index_particles();
+}
+
+void WallContacts::index_particles() {
+  particle_.resize(wall_.size());
+  for (std::size_t n = 0; n + 1 < row_start_.size(); ++n)
+    for (std::size_t k = row_begin(n); k < row_end(n); ++k) particle_[k] = static_cast<int32_t>(n);
 }
 
 bool WallContacts::refresh_if_moved(const std::vector<Wall>& walls, const ParticleStore& p, const CellGrid& grid) {
@@ -221,61 +229,68 @@ void WallContacts::apply_law(const std::vector<Wall>& walls, const ForceSettings
   w.reserve(row_end(end - 1) - row_begin(begin));
   // The geometry of every candidate, in row order: which touch (the scalar closest
   // point; a patch's edges and a mesh's shared features need branches), compacted
-  // with their kinematics.
+  // with their kinematics. Slot by slot, not particle by particle: most blocks hold
+  // candidates, but few of their particles (the hopper's sorted blocks span its
+  // width, walls at both ends: 128 particles read for about 8 candidates).
   std::size_t count = 0;
-  for (std::size_t n = begin; n < end; ++n) {
-    if (row_begin(n) == row_end(n)) continue;
-    const Vec3d x = p.position(n);
-    const double r = p.radius[n];
-    // Contacts already made with mesh triangles: a second triangle of the same mesh
-    // reaching the same point (the projection exactly on a shared edge or vertex) is
-    // the same contact.
-    constexpr int max_mesh_contacts = 8;
-    Vec3d mesh_point[max_mesh_contacts];
-    int mesh_of[max_mesh_contacts];
-    int mesh_contacts = 0;
-    const double same_point_sq = 1e-18 * r * r;
-    for (std::size_t k = row_begin(n); k < row_end(n); ++k) {
-      const Wall& wall = walls[static_cast<std::size_t>(wall_[k])];
-      const Wall::Closest closest = wall.closest(x);
-      const Vec3d c = closest.point;
-      const Vec3d d = x - c;
-      const double dsq = dot(d, d);
-      bool counted = closest.active;
-      if (counted && wall.mesh >= 0 && dsq < r * r) {
-        for (int q = 0; q < mesh_contacts; ++q)
-          if (mesh_of[q] == wall.mesh && dot(c - mesh_point[q], c - mesh_point[q]) <= same_point_sq) counted = false;
-        if (counted && mesh_contacts < max_mesh_contacts) {
-          mesh_point[mesh_contacts] = c;
-          mesh_of[mesh_contacts++] = wall.mesh;
-        }
-      }
-      if (!counted || !(dsq < r * r)) {
-        flag_[k] = 0;
-        shear_x_[k] = shear_y_[k] = shear_z_[k] = 0;
-        if (record) force_x_[k] = force_y_[k] = force_z_[k] = 0;
-        continue;
-      }
-      const double dist = std::sqrt(dsq);
-      const Vec3d en = (1.0 / dist) * d;
-      const double deltan = r - dist;
-      const Vec3d vr = p.velocity(n) - wall.velocity;
-      const MaterialPair& m =
-          materials_[static_cast<std::size_t>(p.material[n] * material_count_ + wall.material)];
-      double* cst = &constants_[k * max_pair_constants];
-      if (!constants_ready_[k]) {
-        const auto fresh = Law::pair_constants(s.contact, m, r, p.mass[n]);
-        for (int q = 0; q < Law::constant_count; ++q) cst[q] = fresh[static_cast<std::size_t>(q)];
-        constants_ready_[k] = 1;
-      }
-      w.slot[count] = static_cast<int32_t>(k), w.particle[count] = static_cast<int32_t>(n);
-      const double v[] = {en.x, en.y, en.z, deltan, vr.x, vr.y, vr.z, p.wx[n], p.wy[n], p.wz[n],
-                          r - 0.5 * deltan, m.friction, shear_x_[k], shear_y_[k], shear_z_[k]};
-      for (int f = 0; f < F::f_x; ++f) w.field[f][count] = v[f];
-      w.field[F::point_x][count] = c.x, w.field[F::point_y][count] = c.y, w.field[F::point_z][count] = c.z;
-      for (int q = 0; q < Law::constant_count; ++q) w.field[F::constant0 + q][count] = cst[q];
-      ++count;
+  const std::size_t slots_end = row_end(end - 1);
+  std::size_t n = end;  // the particle of the slots being read
+  Vec3d x;
+  double r = 0, same_point_sq = 0;
+  // Contacts already made with mesh triangles: a second triangle of the same mesh
+  // reaching the same point (the projection exactly on a shared edge or vertex) is
+  // the same contact.
+  constexpr int max_mesh_contacts = 8;
+  Vec3d mesh_point[max_mesh_contacts];
+  int mesh_of[max_mesh_contacts];
+  int mesh_contacts = 0;
+  for (std::size_t k = row_begin(begin); k < slots_end; ++k) {
+    if (static_cast<std::size_t>(particle_[k]) != n) {
+      n = static_cast<std::size_t>(particle_[k]);
+      x = p.position(n);
+      r = p.radius[n];
+      same_point_sq = 1e-18 * r * r;
+      mesh_contacts = 0;
     }
+    const Wall& wall = walls[static_cast<std::size_t>(wall_[k])];
+    const Wall::Closest closest = wall.closest(x);
+    const Vec3d c = closest.point;
+    const Vec3d d = x - c;
+    const double dsq = dot(d, d);
+    bool counted = closest.active;
+    if (counted && wall.mesh >= 0 && dsq < r * r) {
+      for (int q = 0; q < mesh_contacts; ++q)
+        if (mesh_of[q] == wall.mesh && dot(c - mesh_point[q], c - mesh_point[q]) <= same_point_sq) counted = false;
+      if (counted && mesh_contacts < max_mesh_contacts) {
+        mesh_point[mesh_contacts] = c;
+        mesh_of[mesh_contacts++] = wall.mesh;
+      }
+    }
+    if (!counted || !(dsq < r * r)) {
+      flag_[k] = 0;
+      shear_x_[k] = shear_y_[k] = shear_z_[k] = 0;
+      if (record) force_x_[k] = force_y_[k] = force_z_[k] = 0;
+      continue;
+    }
+    const double dist = std::sqrt(dsq);
+    const Vec3d en = (1.0 / dist) * d;
+    const double deltan = r - dist;
+    const Vec3d vr = p.velocity(n) - wall.velocity;
+    const MaterialPair& m =
+        materials_[static_cast<std::size_t>(p.material[n] * material_count_ + wall.material)];
+    double* cst = &constants_[k * max_pair_constants];
+    if (!constants_ready_[k]) {
+      const auto fresh = Law::pair_constants(s.contact, m, r, p.mass[n]);
+      for (int q = 0; q < Law::constant_count; ++q) cst[q] = fresh[static_cast<std::size_t>(q)];
+      constants_ready_[k] = 1;
+    }
+    w.slot[count] = static_cast<int32_t>(k), w.particle[count] = static_cast<int32_t>(n);
+    const double v[] = {en.x, en.y, en.z, deltan, vr.x, vr.y, vr.z, p.wx[n], p.wy[n], p.wz[n],
+                        r - 0.5 * deltan, m.friction, shear_x_[k], shear_y_[k], shear_z_[k]};
+    for (int f = 0; f < F::f_x; ++f) w.field[f][count] = v[f];
+    w.field[F::point_x][count] = c.x, w.field[F::point_y][count] = c.y, w.field[F::point_z][count] = c.z;
+    for (int q = 0; q < Law::constant_count; ++q) w.field[F::constant0 + q][count] = cst[q];
+    ++count;
   }
   // The law in full SIMD batches, then the scalar reference (the same bits).
   std::size_t c = 0;
@@ -285,7 +300,7 @@ void WallContacts::apply_law(const std::vector<Wall>& walls, const ForceSettings
   // Each particle's contacts are consecutive and in wall order: summed in that order.
   for (c = 0; c < count; ++c) {
     const auto k = static_cast<std::size_t>(w.slot[c]);
-    const auto n = static_cast<std::size_t>(w.particle[c]);
+    const auto q = static_cast<std::size_t>(w.particle[c]);
     auto at = [&](int f) { return w.field[f][c]; };
     shear_x_[k] = at(F::shear_x), shear_y_[k] = at(F::shear_y), shear_z_[k] = at(F::shear_z);
     flag_[k] = 1;
@@ -293,8 +308,8 @@ void WallContacts::apply_law(const std::vector<Wall>& walls, const ForceSettings
       force_x_[k] = at(F::f_x), force_y_[k] = at(F::f_y), force_z_[k] = at(F::f_z);
       point_x_[k] = at(F::point_x), point_y_[k] = at(F::point_y), point_z_[k] = at(F::point_z);
     }
-    p.fx[n] = p.fx[n] + at(F::f_x), p.fy[n] = p.fy[n] + at(F::f_y), p.fz[n] = p.fz[n] + at(F::f_z);
-    p.tx[n] = p.tx[n] + at(F::t_x), p.ty[n] = p.ty[n] + at(F::t_y), p.tz[n] = p.tz[n] + at(F::t_z);
+    p.fx[q] = p.fx[q] + at(F::f_x), p.fy[q] = p.fy[q] + at(F::f_y), p.fz[q] = p.fz[q] + at(F::f_z);
+    p.tx[q] = p.tx[q] + at(F::t_x), p.ty[q] = p.ty[q] + at(F::t_y), p.tz[q] = p.tz[q] + at(F::t_z);
   }
 }
 
@@ -320,6 +335,7 @@ void WallContacts::load(BinaryReader& r, std::size_t walls, std::size_t particle
     consistent = wall_[k] >= 0 && static_cast<std::size_t>(wall_[k]) < walls;
   for_each_slot_array([&](auto& v) { consistent = consistent && v.size() == wall_.size(); });
   if (!consistent) throw SimulationError(r.source() + ": corrupt checkpoint (the wall contact list is inconsistent)");
+  index_particles();
 }
 
 }  // namespace dilatant

@@ -76,6 +76,8 @@ class WallContacts {
 
  private:
   template <class F> void for_each_slot_array(F&& f);
+  /// particle_ from row_start_.
+  void index_particles();
   /// Appends to found[w] the free particles within r + margin of wall w.
   void find_candidates(const std::vector<Wall>& walls, const ParticleStore& p, const CellGrid& grid,
                        std::vector<std::vector<int32_t>>& found) const;
@@ -90,6 +92,7 @@ class WallContacts {
 
   std::vector<int64_t> row_start_;  // per particle + 1
   // Per candidate slot.
+  AlignedVector<int32_t> particle_;  // the row's particle, from row_start_ (not saved)
   AlignedVector<int32_t> wall_;
   AlignedVector<double> shear_x_, shear_y_, shear_z_;
   AlignedVector<uint8_t> flag_;            // touching at the last apply
