@@ -123,15 +123,13 @@ int PairContacts::size_state(std::size_t n, const ForceSettings& s) {
 void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStore& p, const ParticleRows& rows,
                                       const MinimumImage& box,
                                       const ForceSettings& s, Scheduler& sched) {
-  // The previous slots' state, merged from and then released (kept, it would double
-  // the per-slot state between rebuilds).
-  UninitializedVector<double> old_constants[max_pair_constants];
-  for (int c = 0; c < max_pair_constants; ++c) old_constants[c].swap(constants_[c]);
-  UninitializedVector<double> old_shear_x, old_shear_y, old_shear_z, old_shear_jx, old_shear_jy, old_shear_jz;
-  old_shear_x.swap(shear_x_), old_shear_y.swap(shear_y_), old_shear_z.swap(shear_z_);
-  old_shear_jx.swap(shear_jx_), old_shear_jy.swap(shear_jy_), old_shear_jz.swap(shear_jz_);
-  UninitializedVector<uint8_t> old_flag;
-  old_flag.swap(flag_);
+  // The previous slots' state moves to previous_, whose storage (the list before's)
+  // the new slots take.
+  SlotHistories& before = previous_;
+  for (int c = 0; c < max_pair_constants; ++c) before.constants[c].swap(constants_[c]);
+  before.shear_x.swap(shear_x_), before.shear_y.swap(shear_y_), before.shear_z.swap(shear_z_);
+  before.shear_jx.swap(shear_jx_), before.shear_jy.swap(shear_jy_), before.shear_jz.swap(shear_jz_);
+  before.flag.swap(flag_);
   const int constant_count = size_state(nl.pair_count(), s);
   const PairParticleView pv = particle_view(p, rows);
   const bool keep_separated = s.contact.history == HistoryMode::keep_until_rebuild;
@@ -147,13 +145,13 @@ void PairContacts::adopt_same_indices(const NeighborList& nl, const ParticleStor
         if (old == old_end || previous_j[old] != j[k]) continue;  // a new pair
         // What touching_histories would carry, restored as adopt restores it.
         const bool carried =
-            old_flag[old] != 0 ||
-            (keep_separated && (old_shear_x[old] != 0 || old_shear_y[old] != 0 || old_shear_z[old] != 0 ||
-                                (two_sided_ && (old_shear_jx[old] != 0 || old_shear_jy[old] != 0 || old_shear_jz[old] != 0))));
+            before.flag[old] != 0 ||
+            (keep_separated && (before.shear_x[old] != 0 || before.shear_y[old] != 0 || before.shear_z[old] != 0 ||
+                                (two_sided_ && (before.shear_jx[old] != 0 || before.shear_jy[old] != 0 || before.shear_jz[old] != 0))));
         if (!carried || (keep_separated && !detail::overlaps(pv, box, i, j, k))) continue;
-        shear_x_[k] = old_shear_x[old], shear_y_[k] = old_shear_y[old], shear_z_[k] = old_shear_z[old];
-        if (two_sided_) shear_jx_[k] = old_shear_jx[old], shear_jy_[k] = old_shear_jy[old], shear_jz_[k] = old_shear_jz[old];
-        for (int q = 0; q < constant_count; ++q) constants_[q][k] = old_constants[q][old];
+        shear_x_[k] = before.shear_x[old], shear_y_[k] = before.shear_y[old], shear_z_[k] = before.shear_z[old];
+        if (two_sided_) shear_jx_[k] = before.shear_jx[old], shear_jy_[k] = before.shear_jy[old], shear_jz_[k] = before.shear_jz[old];
+        for (int q = 0; q < constant_count; ++q) constants_[q][k] = before.constants[q][old];
         flag_[k] = 1;
       }
     }
