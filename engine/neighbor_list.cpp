@@ -61,9 +61,11 @@ void NeighborList::find_partners(const ParticleStore& p, const Domain& domain, c
 
   using simd::Batch;
   constexpr std::size_t width = simd::width;
-  const AlignedVector<double>&bx = scratch_.x, &by = scratch_.y, &bz = scratch_.z, &br = scratch_.r,
-                          &bkey = scratch_.key, &bfree = scratch_.free;
-  const AlignedVector<int32_t>& bindex = scratch_.index;
+  // Raw pointers: the compressed stores below may alias anything, so the vectors'
+  // data pointers would be reloaded after every store.
+  const double *bx = scratch_.x.data(), *by = scratch_.y.data(), *bz = scratch_.z.data(), *br = scratch_.r.data(),
+               *bkey = scratch_.key.data(), *bfree = scratch_.free.data();
+  const int32_t* bindex = scratch_.index.data();
   alignas(64) double lane_of[width];
   for (std::size_t l = 0; l < width; ++l) lane_of[l] = static_cast<double>(l);
   const Batch lane = Batch::load_aligned(lane_of);
