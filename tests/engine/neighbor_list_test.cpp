@@ -285,7 +285,9 @@ TEST(NeighborList, ListHoldsEveryTouchingPairUntilTheCheckFails) {
     EXPECT_GT(rebuilds, 1) << "stir " << stir;
     // The layered gas is where condition (c) keeps lists that (b) would rebuild: the
     // pairs are checked on those steps too.
-    if (rc.layered) EXPECT_GT(kept_beyond_global, 20) << "stir " << stir;
+    if (rc.layered) {
+      EXPECT_GT(kept_beyond_global, 20) << "stir " << stir;
+    }
   }
 }
 
