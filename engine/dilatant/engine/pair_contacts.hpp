@@ -199,8 +199,8 @@ class PairContacts {
   // The previous list's per-slot histories, which adopt_same_indices merges from: kept
   // (stale) until the next rebuild reuses their storage for the new list's, so that a
   // rebuild writes into memory already mapped. Freed and allocated afresh, the 53,125-
-  // sphere hopper's 15 MB took a page fault per 4 KB at every rebuild, a third of the
-  // merge's time. The peak is unchanged: both lists' histories coexist during the merge.
+  // sphere hopper's 15 MB took a page fault per 4 KB at every rebuild (its merge 5.3 ms
+  // then, 4.1 now). The peak is unchanged: both lists' histories coexist during the merge.
   struct SlotHistories {
     UninitializedVector<double> constants[max_pair_constants];
     UninitializedVector<double> shear_x, shear_y, shear_z, shear_jx, shear_jy, shear_jz;
