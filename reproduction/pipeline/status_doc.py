@@ -38,10 +38,10 @@ def run_table(runs, results):
 
 def block(runs, results):
     """The Markdown between the markers."""
-    phases = {r["name"]: (store.load_json(os.path.join(results, r["name"], "state.json")) or {}).get("phase")
-              for r in runs}
-    done = {n for n, ph in phases.items() if ph == "done"}
-    phases = list(phases.values())
+    phase_of = {r["name"]: (store.load_json(os.path.join(results, r["name"], "state.json")) or {}).get("phase")
+                for r in runs}
+    done = {n for n, ph in phase_of.items() if ph == "done"}
+    phases = list(phase_of.values())
     counts = "%d of %d runs finished, %d recording, %d in spin-up, %d not started" % (
         phases.count("done"), len(runs), phases.count("record"), phases.count("spinup"), phases.count(None))
     L = ["_From the stored results (`campaign.py status --doc`): %s; wall hours include time a run spent "
