@@ -55,7 +55,9 @@ void ForceTaskPlan::mark_shared_blocks(const NeighborList& list, Scheduler& s) {
   // Per block, the tasks that read it, ascending: the tasks of its particles, and
   // the tasks of the i of each pair where one of them is a remote j.
   std::vector<std::vector<int32_t>> readers(blocks);
-  s.for_chunks(blocks, 64, [&](std::size_t begin, std::size_t end) {
+  // 8 blocks a chunk: at 64, the 58 blocks of a 7400-particle bed were one serial chunk
+  // (this loop: 0.057 -> 0.035 ms a rebuild of the gravity cell on 2 threads).
+  s.for_chunks(blocks, 8, [&](std::size_t begin, std::size_t end) {
     for (std::size_t b = begin; b < end; ++b) {
       const std::size_t first = b * block, last = std::min(n, first + block);
       std::vector<int32_t>& r = readers[b];
