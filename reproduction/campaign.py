@@ -8,6 +8,7 @@ them, reproduction/run.sh calls Snakemake (reproduction/README.md).
   campaign.py block-fits --profile P --group G ...          fits + block bootstrap from stored profiles
   campaign.py status    --profile P --bindir B [--doc F]   each run's state (what has run, what is left)
   campaign.py reopen    --profile P --bindir B --run NAME  a run that finished drifting records on
+  campaign.py interim   --profile P --bindir B --figdir D  the figures from the finished runs, mid-campaign
   campaign.py report    --profile P ...                     constants, figures, report.md
 """
 
@@ -137,6 +138,11 @@ def cmd_report(a):
     return analysis.report(a.profile, resolved_runs(a.profile, a.bindir), a.work, a.results, a.docdir, log)
 
 
+def cmd_interim(a):
+    groups = analysis.interim(resolved_runs(a.profile, a.bindir), a.work, a.results, a.figdir, log)
+    return 0 if groups else 1
+
+
 def parser():
     ap = argparse.ArgumentParser(description="dilatant reproduction campaign steps (reproduction/README.md)")
     sub = ap.add_subparsers(dest="command", required=True)
@@ -183,6 +189,10 @@ def parser():
     p = common(sub.add_parser("reopen", help="a run that finished drifting records on"))
     p.add_argument("--run", required=True)
     p.set_defaults(func=cmd_reopen)
+    p = common(sub.add_parser("interim", help="the figures from the finished runs' stored profiles, "
+                                              "while the campaign runs"))
+    p.add_argument("--figdir", required=True, help="where the PNGs go (docs/reproduction/study)")
+    p.set_defaults(func=cmd_interim)
     p = common(sub.add_parser("report", help="constants, figures and report.md"))
     p.add_argument("--docdir", required=True, help="where constants.json, the figures and reproduction.md go")
     p.set_defaults(func=cmd_report)

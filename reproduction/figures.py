@@ -55,6 +55,7 @@ def label_of(name):
         P = int(name[7:10])
         return "Pw=%d Pa, I*=%s" % (P, name.split("_I")[1])
     return {"gravity_hooke": "shear cell + gravity", "gravity_hertz": "shear cell + gravity (Hertz)",
+            "gravity_hooke_linear": "shear cell + gravity (linear start)",
             "chute": "vertical chute", "hopper": "pseudo-2D hopper"}.get(name, name)
 
 
@@ -157,12 +158,14 @@ def main():
         ax.legend(fontsize=5, ncol=2)
         save(fig, os.path.join(a.figdir, "fig2_phi_I_shear.png"))
 
-    on = [n for n in ("gravity_hooke", "chute", "hopper") if n in others]
+    # The campaign's "other" group holds gravity_hooke and the chute; the interim one
+    # (campaign.py interim) whichever gravity cells have finished.
+    on = [n for n in ("gravity_hooke", "gravity_hooke_linear", "chute", "hopper") if n in others]
     if on:
         fig, axs = two_panels("Fig. 3: phi(I) outside simple shear (filled: mu < mu_s of the shear-cell fit)")
         Imax, Imin = imax_of([others]), imin_of([others])
         for ax, logx in zip(axs, (False, True)):
-            scatter(ax, others, on, "phi", True, "tab10", ["o", "^", "s"])
+            scatter(ax, others, on, "phi", True, "tab10", ["o", "^", "s", "v"])
             lines(ax, fits, "phi", Imin, Imax, logx)
             ax.set_xlabel("I", fontsize=8)
             ax.set_ylabel("phi", fontsize=8)
@@ -178,7 +181,7 @@ def main():
                 ax.plot(d["I"], d["mu"], ".", color="0.55", ms=3)
             if sn:
                 ax.plot([], [], ".", color="0.55", label="shear cells (%d runs)" % len(sn))
-            scatter(ax, others, on, "mu", True, "tab10", ["o", "^", "s"])
+            scatter(ax, others, on, "mu", True, "tab10", ["o", "^", "s", "v"])
             lines(ax, fits, "mu", Imin, Imax, logx)
             ax.set_xlabel("I", fontsize=8)
             ax.set_ylabel("mu", fontsize=8)

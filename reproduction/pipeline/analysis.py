@@ -110,6 +110,46 @@ def stored_group(group, names, work, results, log=print):
     return 0.0
 
 
+# The figures' groups while a campaign runs (campaign.py interim): each from those of its
+# runs that have finished; the two-run comparisons only once both have. The gravity cell
+# started on the linear profile stands in beside the one from rest until that finishes.
+INTERIM_GROUPS = {
+    "other": ["gravity_hooke", "gravity_hooke_linear", "chute"],
+    "hertz": ["gravity_hooke", "gravity_hertz"],
+    "start": ["gravity_hooke", "gravity_hooke_linear"],
+    "hopper": ["hopper"],
+}
+
+
+def interim_groups(runs, results):
+    """{group: finished runs}, the shear cells first (the others classify their points by
+    the shear cells' mu_s), groups without finished runs left out."""
+    done = {r["name"] for r in runs if os.path.exists(os.path.join(results, r["name"], "done.json"))}
+    out = {"shear": [r["name"] for r in runs if r["group"] == "shear" and r["name"] in done]}
+    for group, names in INTERIM_GROUPS.items():
+        have = [n for n in names if n in done and n in {r["name"] for r in runs}]
+        out[group] = have if group not in ("hertz", "start") or len(have) == len(names) else []
+    return {g: names for g, names in out.items() if names}
+
+
+def interim(runs, work, results, figdir, log=print):
+    """Figures 2-4 and the pair comparisons from the finished runs' stored per-frame
+    profiles, while the campaign still runs: WORK/interim/analysis/GROUP/ and the PNGs
+    in figdir. Returns the groups drawn."""
+    groups = interim_groups(runs, results)
+    if "shear" not in groups:
+        log("interim: no shear cell has finished, nothing to draw")
+        return {}
+    base = os.path.join(work, "interim")
+    for group, names in groups.items():
+        stored_group(group, names, base, results, log)
+    if subprocess.call(["/usr/bin/python3", os.path.join(HERE, "figures.py"), "--out", base, "--figdir", figdir]):
+        raise RuntimeError("figures.py failed for the interim figures")
+    for group, names in groups.items():
+        log("interim %s: %s" % (group, ", ".join(names)))
+    return groups
+
+
 def constants(fits_path):
     f = store.load_json(fits_path)
     if not f:

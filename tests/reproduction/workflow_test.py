@@ -14,7 +14,7 @@ import numpy as np
 
 REPRO = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "reproduction")
 sys.path.insert(0, REPRO)
-from pipeline import conventions, nonlocal_branch, profile_fits, runs, simulate, status_doc, steady, store  # noqa: E402
+from pipeline import analysis, conventions, nonlocal_branch, profile_fits, runs, simulate, status_doc, steady, store  # noqa: E402
 
 
 def ar1(n, rho, seed):
@@ -145,6 +145,48 @@ def write_line_cells(d):
     """Two shear cells on line(I), at I 0.01-0.1 and 0.2-0.6."""
     write_cell(d, "a", [(I, line(I)) for I in (0.01, 0.03, 0.1)])
     write_cell(d, "b", [(I, line(I)) for I in (0.2, 0.4, 0.6)])
+
+
+class InterimFigures(unittest.TestCase):
+    RUNS = [dict(name="a", group="shear"), dict(name="b", group="shear"), dict(name="c", group="shear"),
+            dict(name="gravity_hooke", group="gravity"), dict(name="gravity_hooke_linear", group="gravity"),
+            dict(name="gravity_hertz", group="gravity"), dict(name="chute", group="chute"),
+            dict(name="hopper", group="hopper")]
+
+    def finish(self, d, names):
+        for n in names:
+            os.makedirs(os.path.join(d, n), exist_ok=True)
+            store.save_json(os.path.join(d, n, "done.json"), dict(frames_recorded=10))
+            with open(os.path.join(d, n, "config.toml"), "w") as f:
+                f.write("[material]\ndensity = 2500.0\n")
+
+    def test_each_group_holds_its_finished_runs_and_a_pair_only_when_both_are(self):
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "c"))  # begun, not finished
+            self.finish(d, ["a", "b", "gravity_hooke_linear", "gravity_hertz", "chute"])
+            groups = analysis.interim_groups(self.RUNS, d)
+            # The Hertz cell is Figure 3's only through its comparison with Hooke (hertz).
+            self.assertEqual(groups, {"shear": ["a", "b"], "other": ["gravity_hooke_linear", "chute"]})
+            self.finish(d, ["gravity_hooke"])
+            groups = analysis.interim_groups(self.RUNS, d)
+        self.assertEqual(list(groups)[0], "shear")  # first: the others read its mu_s
+        self.assertEqual(groups["hertz"], ["gravity_hooke", "gravity_hertz"])
+        self.assertEqual(groups["start"], ["gravity_hooke", "gravity_hooke_linear"])
+        self.assertNotIn("hopper", groups)
+
+    def test_the_finished_cells_are_refitted_and_drawn(self):
+        with tempfile.TemporaryDirectory() as d:
+            write_line_cells(d)
+            self.finish(d, ["a", "b"])
+            work, figdir = os.path.join(d, "work"), os.path.join(d, "figs")
+            groups = analysis.interim(self.RUNS, work, d, figdir, log=lambda m: None)
+            fits = store.load_json(os.path.join(work, "interim", "analysis", "shear", "fits.json"))
+            drawn = sorted(os.listdir(figdir))
+        self.assertEqual(groups, {"shear": ["a", "b"]})
+        self.assertAlmostEqual(fits["phi_I"]["phi_c"], 0.59, places=9)  # line(I), exact points
+        self.assertAlmostEqual(fits["phi_I"]["A"], 0.13, places=9)
+        self.assertIn("fig2_phi_I_shear.png", drawn)
+        self.assertNotIn("fig3_phi_I_other.png", drawn)  # no other geometry has finished
 
 
 class NonlocalBranch(unittest.TestCase):
