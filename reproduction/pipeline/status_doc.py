@@ -6,7 +6,9 @@ section), so that the page shows what the stored results hold, whoever ran them.
 
 import os
 
-from . import conventions, nonlocal_branch, store
+import tomllib
+
+from . import conventions, nonlocal_branch, profile_fits, store
 
 BEGIN = "<!-- campaign-status:begin (campaign.py status --doc; do not edit by hand) -->"
 END = "<!-- campaign-status:end -->"
@@ -61,7 +63,36 @@ def block(runs, results):
               "the %d finished cells (%s); the study: phi_c 0.592, A 0.127, mu_s 0.374:" % (len(shear),
                                                                                             ", ".join(shear)), ""]
         L += conventions.markdown(conventions.table_rows(shear, results)) + [""]
+        L += [block_fit_line(shear, results), ""]
     return "\n".join(L).rstrip("\n") + "\n"
+
+
+def block_fit_line(shear, results, replicates=200):
+    """The default convention's fit of the finished cells with its block-bootstrap errors
+    and the cells' correlation times (pipeline/profile_fits.py, fixed seed)."""
+    with open(os.path.join(results, shear[0], "config.toml"), "rb") as f:
+        density = tomllib.load(f)["material"]["density"]
+    b = profile_fits.block_fits(shear, results, density, True, replicates=replicates)
+
+    def value(k, digits):
+        v = b["fits"].get(k, {})
+        if v.get("value") is None:
+            return "%s -" % k
+        se = v.get("block_bootstrap_se")
+        text = "%s %.*f" % (k, digits, v["value"])
+        if se is not None:
+            text += " +- %.*f" % (digits, se)
+        if v.get("ci95"):
+            text += " (95 %%: %.*f-%.*f)" % (digits, v["ci95"][0], digits, v["ci95"][1])
+        return text
+
+    taus = [t for r in b["runs"].values() for t in r["autocorr_time"].values() if t == t]
+    blocks = [r["blocks"] for r in b["runs"].values()]
+    return ("Block-bootstrap errors of the default convention's fit (%d replicates resampling each cell's frames in "
+            "blocks of at least ten correlation times, pipeline/profile_fits.py): %s, %s, %s, %s, %s; the cells' "
+            "correlation times of mean phi, I and mu %.2f-%.2f s, %d-%d blocks per cell." % (
+                replicates, value("phi_c", 4), value("A", 4), value("mu_s", 4), value("I_0", 2), value("mu_2", 2),
+                min(taus) if taus else float("nan"), max(taus) if taus else float("nan"), min(blocks), max(blocks)))
 
 
 def replace(text, new_block, path="the document"):

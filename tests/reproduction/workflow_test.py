@@ -242,6 +242,9 @@ class StatusDoc(unittest.TestCase):
         self.assertIn("| a | finished | 1.00 | 0.00 | yes | 1.00 |", text)
         self.assertIn("| geo | 10 | 10 x 1 frames | 0.001 (0.001-0.001) |", text)  # the branch table
         self.assertIn("| 2 | 6 | 0.5900 | 0.1300 |", text)  # the default convention's fit: 2 runs, 6 points
+        # Its block-bootstrap line: frames all alike, so every replicate refits the same points.
+        self.assertIn("Block-bootstrap errors of the default convention's fit", text)
+        self.assertIn("A 0.1300", text)
         with self.assertRaises(ValueError):
             status_doc.replace("no markers here", "x")
 
