@@ -127,7 +127,7 @@ def interim_groups(runs, results):
     done = {r["name"] for r in runs if os.path.exists(os.path.join(results, r["name"], "done.json"))}
     out = {"shear": [r["name"] for r in runs if r["group"] == "shear" and r["name"] in done]}
     for group, names in INTERIM_GROUPS.items():
-        have = [n for n in names if n in done and n in {r["name"] for r in runs}]
+        have = [n for n in names if n in done]
         out[group] = have if group not in ("hertz", "start") or len(have) == len(names) else []
     return {g: names for g, names in out.items() if names}
 
