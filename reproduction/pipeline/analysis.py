@@ -92,10 +92,7 @@ def frames_at_hand(frames_h5, results):
 def stored_group(group, names, work, results, log=print):
     """The group's profiles.csv and fits.json from the stored per-frame profiles, when
     some of its recorded frames are not at hand (runs continued on other machines)."""
-    import tomllib
-
-    with open(os.path.join(results, names[0], "config.toml"), "rb") as f:
-        density = tomllib.load(f)["material"]["density"]
+    density = store.material_density(results, names[0])
     ref = None
     if not group.startswith("shear"):
         ref = (store.load_json(os.path.join(work, "analysis", "shear", "fits.json")) or {}).get("mu_I", {}).get("mu_s")

@@ -6,8 +6,6 @@ section), so that the page shows what the stored results hold, whoever ran them.
 
 import os
 
-import tomllib
-
 from . import conventions, nonlocal_branch, profile_fits, store
 
 BEGIN = "<!-- campaign-status:begin (campaign.py status --doc; do not edit by hand) -->"
@@ -70,9 +68,8 @@ def block(runs, results):
 def block_fit_line(shear, results, replicates=200):
     """The default convention's fit of the finished cells with its block-bootstrap errors
     and the cells' correlation times (pipeline/profile_fits.py, fixed seed)."""
-    with open(os.path.join(results, shear[0], "config.toml"), "rb") as f:
-        density = tomllib.load(f)["material"]["density"]
-    b = profile_fits.block_fits(shear, results, density, True, replicates=replicates)
+    b = profile_fits.block_fits(shear, results, store.material_density(results, shear[0]), True,
+                                replicates=replicates)
 
     def value(k, digits):
         v = b["fits"].get(k, {})
